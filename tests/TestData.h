@@ -1,0 +1,20 @@
+#pragma once
+// Where tests find real mocap and scratch space.
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace momask::test {
+
+// The unpacked ../shared/data folder (bandai-namco/, cmu/, gltf-samples/), or nullopt when absent.
+std::optional<std::filesystem::path> mocapDir();
+// A fresh, empty scratch folder unique to the calling test.
+std::filesystem::path scratchDir();
+
+}  // namespace momask::test
+
+// Skips the current test with a clear message when the real mocap is not available.
+#define MOMASK_REQUIRE_MOCAP(var)                                                                   \
+    const auto var##_opt = ::momask::test::mocapDir();                                              \
+    if (!var##_opt) GTEST_SKIP() << "needs ../shared/data (real mocap); not present on this machine"; \
+    const std::filesystem::path var = *var##_opt
