@@ -1,5 +1,7 @@
 # momask_engine: everything that is not pixels. No OpenGL, GLFW or ImGui here.
 # Each room is globbed so that adding a file needs no CMake edit.
+#   momask_engine  motion/ features/ data/ util/  (no libtorch: fast to build, used everywhere)
+#   momask_model   model/ train/ generate/        (libtorch; <torch/torch.h> as a precompiled header)
 file(GLOB MOMASK_ENGINE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/motion/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/features/*.cpp
@@ -10,3 +12,19 @@ add_library(momask_engine STATIC ${MOMASK_ENGINE_SOURCES})
 target_include_directories(momask_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(momask_engine PUBLIC glm::glm nlohmann_json::nlohmann_json PRIVATE momask_warnings)
 target_compile_definitions(momask_engine PUBLIC GLM_FORCE_CTOR_INIT GLM_ENABLE_EXPERIMENTAL)
+
+file(GLOB MOMASK_MODEL_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/model/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/train/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/generate/*.cpp)
+if(MOMASK_MODEL_SOURCES)
+  find_package(Torch REQUIRED)
+  add_library(momask_model STATIC ${MOMASK_MODEL_SOURCES})
+  target_link_libraries(momask_model PUBLIC momask_engine torch ${CMAKE_DL_LIBS} PRIVATE momask_warnings)
+  target_precompile_headers(momask_model PRIVATE <torch/torch.h>)
+  # The sentencepiece module (see BUILD-NOTES): executables that dlopen it need -z nocopyreloc.
+  target_link_options(momask_model INTERFACE -Wl,-z,nocopyreloc)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/model/spm/CMakeLists.txt)
+  add_subdirectory(model/spm)
+endif()

@@ -14,10 +14,25 @@ if(EXISTS "${MOMASK_SHARED_DATA}/extract.sh")
     message(WARNING "could not unpack ${MOMASK_SHARED_DATA}; data tests will skip")
   endif()
 endif()
+set(MOMASK_TEST_ENV "MOMASK_MOCAP_DIR=${MOMASK_MOCAP_DIR};MOMASK_TEST_TMP=${CMAKE_BINARY_DIR}/test-tmp")
 
-file(GLOB ENGINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*.cpp)
-add_executable(engine_tests ${ENGINE_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/TestData.cpp)
-target_include_directories(engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(engine_tests PRIVATE momask_engine GTest::gtest_main momask_warnings)
-gtest_discover_tests(engine_tests DISCOVERY_MODE PRE_TEST
-  PROPERTIES ENVIRONMENT "MOMASK_MOCAP_DIR=${MOMASK_MOCAP_DIR};MOMASK_TEST_TMP=${CMAKE_BINARY_DIR}/test-tmp")
+add_library(momask_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/TestData.cpp)
+target_include_directories(momask_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(momask_test_support PUBLIC GTest::gtest)
+
+# One test executable per room; tests/<room>/*.cpp are globbed.
+function(momask_test_suite room)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${room}_tests ${sources})
+  target_link_libraries(${room}_tests PRIVATE ${ARGN} momask_test_support GTest::gtest_main momask_warnings)
+  gtest_discover_tests(${room}_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "${MOMASK_TEST_ENV}")
+endfunction()
+
+momask_test_suite(engine momask_engine)
+if(TARGET momask_model)
+  momask_test_suite(model momask_model)
+endif()
