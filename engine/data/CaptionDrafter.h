@@ -1,0 +1,31 @@
+#pragma once
+// Drafts SnapMoGen-style captions (30-60 words: expressive, temporal, naming body parts) for a clip
+// from its categorical labels plus what the motion measurably does (MotionFacts).
+//
+// Every claim in a caption derives from a measured fact: the content label only chooses wording
+// for things the motion does (e.g. "waves" vs "raises"), and a label the motion contradicts is
+// dropped (wave-right-hand without a measured right-hand raise says nothing about the right hand).
+// The style label adds manner words (elderly -> "an elderly person ... slightly hunched").
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/motion/Motion.h"
+
+namespace momask::data {
+
+// Bandai Namco labels without the "dataset-N_" prefix, e.g. content "walk-turn-left",
+// "wave-right-hand", "bow", "dance-long"; style "elderly", "tired", "chimpira" (thug), "giant".
+// Unknown labels are allowed (they get neutral wording).
+struct ClipLabels {
+    std::string content;
+    std::string style;
+};
+
+// `variants` differently worded captions (sentence structure, synonyms, clause order), each of
+// 30-60 words; the same (motion, labels, variants, seed) always gives the same captions.
+// `motion` is in the model skeleton (root Hips, centimetres, Y up, faces +Z, left = +X).
+std::vector<std::string> draftCaptions(const motion::Motion& motion, const ClipLabels& labels, int variants,
+                                       uint64_t seed);
+
+}  // namespace momask::data
