@@ -24,6 +24,7 @@ target_compile_options(momask_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshad
 
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Torch REQUIRED)   # imported targets are directory-scoped: found here for every room
 
 add_subdirectory(engine)
 if(MOMASK_BUILD_APP)

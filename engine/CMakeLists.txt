@@ -18,7 +18,6 @@ file(GLOB MOMASK_MODEL_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/train/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/generate/*.cpp)
 if(MOMASK_MODEL_SOURCES)
-  find_package(Torch REQUIRED)
   add_library(momask_model STATIC ${MOMASK_MODEL_SOURCES})
   target_link_libraries(momask_model PUBLIC momask_engine torch ${CMAKE_DL_LIBS} PRIVATE momask_warnings)
   target_precompile_headers(momask_model PRIVATE <torch/torch.h>)
