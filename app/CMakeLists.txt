@@ -1,0 +1,17 @@
+# The two executables. Thin: parse, wire, run.
+find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(momask ${CLI_SOURCES})
+target_include_directories(momask SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
+target_link_libraries(momask PRIVATE momask_engine momask_warnings)
+if(TARGET momask_model)
+  target_link_libraries(momask PRIVATE momask_model)
+endif()
+
+if(MOMASK_BUILD_APP)
+  find_package(glfw3 3.3 REQUIRED)
+  add_executable(momask-studio ${CMAKE_CURRENT_SOURCE_DIR}/studio/main.cpp)
+  target_include_directories(momask-studio SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
+  target_link_libraries(momask-studio PRIVATE momask_ui glfw momask_warnings)
+endif()

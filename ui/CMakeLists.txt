@@ -1,0 +1,6 @@
+# momask_ui: Dear ImGui panels. Starts jobs and reads their progress; owns no long work.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+file(GLOB UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(momask_ui STATIC ${UI_SOURCES})
+target_link_libraries(momask_ui PUBLIC momask_render PkgConfig::IMGUI PRIVATE momask_warnings)

@@ -1,0 +1,12 @@
+#pragma once
+// How the `momask` command line is put together: each command group registers its subcommands on
+// the CLI11 app. A subcommand's callback throws momask::Error on user errors; main prints the one
+// line and exits non-zero.
+#include <CLI/CLI.hpp>
+
+namespace momask::cli {
+
+void addBvhCommands(CLI::App& app);
+void addDatasetCommands(CLI::App& app);
+
+}  // namespace momask::cli

@@ -1,0 +1,164 @@
+// momask-studio: the desktop app. Thin: parse flags, open the window, run the UI loop.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "render/Gl.h"   // before GLFW, which must not pull in the legacy GL header
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include "render/Framebuffer.h"
+#include "ui/StudioApp.h"
+
+namespace {
+
+struct Options {
+    std::string open;
+    std::string screenshot;
+    int frame = -1;
+    std::string size = "1600x900";
+    int quitAfterFrames = 0;
+};
+
+std::vector<std::string> g_dropped;   // paths dropped on the window, consumed by the loop
+
+std::filesystem::path settingsDir() {
+    const char* xdg = std::getenv("XDG_CONFIG_HOME");
+    const char* home = std::getenv("HOME");
+    const std::filesystem::path base = xdg && *xdg ? xdg : (home && *home ? std::filesystem::path(home) / ".config" : std::filesystem::temp_directory_path());
+    return base / "momask-studio";
+}
+
+void writeScreenshot(const std::string& path, GLFWwindow* window) {
+    int w = 0, h = 0;
+    glfwGetFramebufferSize(window, &w, &h);
+    std::vector<uint8_t> bottomUp(static_cast<size_t>(w) * h * 4), topDown(bottomUp.size());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadBuffer(GL_BACK);
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, bottomUp.data());
+    const size_t row = static_cast<size_t>(w) * 4;
+    for (int y = 0; y < h; ++y) std::copy_n(&bottomUp[(h - 1 - y) * row], row, &topDown[y * row]);
+    for (size_t i = 3; i < topDown.size(); i += 4) topDown[i] = 255;
+    momask::render::writePng(path, w, h, topDown);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App cli{"MoMask Studio: text to 3D character animation"};
+    Options opt;
+    cli.add_option("--open", opt.open, "BVH file to open")->check(CLI::ExistingFile);
+    cli.add_option("--screenshot", opt.screenshot, "render, write this PNG and exit");
+    cli.add_option("--frame", opt.frame, "frame to show (with --screenshot)");
+    cli.add_option("--size", opt.size, "window size WxH in pixels");
+    cli.add_option("--quit-after-frames", opt.quitAfterFrames, "exit after this many frames (for tests)");
+    CLI11_PARSE(cli, argc, argv);
+
+    int width = 1600, height = 900;
+    if (std::sscanf(opt.size.c_str(), "%dx%d", &width, &height) != 2 || width < 320 || height < 240) {
+        std::fprintf(stderr, "momask-studio: error: --size must be WxH with W >= 320 and H >= 240, got '%s'\n", opt.size.c_str());
+        return 1;
+    }
+
+    glfwSetErrorCallback([](int code, const char* text) { std::fprintf(stderr, "momask-studio: GLFW error %d: %s\n", code, text); });
+    if (!glfwInit()) {
+        std::fprintf(stderr, "momask-studio: error: could not initialise GLFW (is a display available? try xvfb-run)\n");
+        return 1;
+    }
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
+    GLFWwindow* window = glfwCreateWindow(width, height, "MoMask Studio", nullptr, nullptr);
+    if (!window) {
+        std::fprintf(stderr, "momask-studio: error: could not create an OpenGL 3.3 core window\n");
+        glfwTerminate();
+        return 1;
+    }
+    glfwMakeContextCurrent(window);
+    glfwSwapInterval(opt.screenshot.empty() ? 1 : 0);
+    glfwSetDropCallback(window, [](GLFWwindow*, int count, const char** paths) {
+        for (int i = 0; i < count; ++i) g_dropped.emplace_back(paths[i]);
+    });
+
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    std::error_code ec;
+    std::filesystem::create_directories(settingsDir(), ec);
+    const std::string iniPath = (settingsDir() / "imgui.ini").string();
+    io.IniFilename = opt.screenshot.empty() && !ec ? iniPath.c_str() : nullptr;   // screenshots stay reproducible
+    float xscale = 1.0f, yscale = 1.0f;
+    glfwGetWindowContentScale(window, &xscale, &yscale);
+    const float dpi = std::max(1.0f, xscale);
+    const char* font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+    if (std::filesystem::exists(font)) io.Fonts->AddFontFromFileTTF(font, 15.0f * dpi);
+    ImGui::StyleColorsDark();
+    ImGui::GetStyle().ScaleAllSizes(dpi);
+    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+
+    int rc = 0;
+    {
+        momask::ui::StudioApp app;
+        if (!opt.open.empty() && !app.openBvh(opt.open) && !opt.screenshot.empty()) rc = 1;
+        if (opt.frame >= 0) {
+            app.playback().setPlaying(false);
+            app.playback().seek(static_cast<float>(opt.frame) / app.playback().fps());
+        }
+        if (!opt.screenshot.empty()) app.playback().setPlaying(false);
+
+        auto last = std::chrono::steady_clock::now();
+        const auto start = last;
+        int frames = 0;
+        // Screenshots render a few frames first so that ImGui has measured its windows.
+        const int screenshotFrame = 3;
+        while (!glfwWindowShouldClose(window)) {
+            glfwPollEvents();
+            for (const std::string& path : g_dropped) app.openBvh(path);
+            g_dropped.clear();
+            const auto now = std::chrono::steady_clock::now();
+            const float dt = std::chrono::duration<float>(now - last).count();
+            last = now;
+
+            ImGui_ImplOpenGL3_NewFrame();
+            ImGui_ImplGlfw_NewFrame();
+            ImGui::NewFrame();
+            app.frame(dt, std::chrono::duration<double>(now - start).count());
+            ImGui::Render();
+            int fbw = 0, fbh = 0;
+            glfwGetFramebufferSize(window, &fbw, &fbh);
+            glViewport(0, 0, fbw, fbh);
+            glClearColor(0.1f, 0.1f, 0.12f, 1.0f);
+            glClear(GL_COLOR_BUFFER_BIT);
+            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            ++frames;
+            if (!opt.screenshot.empty() && frames == screenshotFrame) {
+                try {
+                    writeScreenshot(opt.screenshot, window);
+                } catch (const std::exception& e) {
+                    std::fprintf(stderr, "momask-studio: error: %s\n", e.what());
+                    rc = 1;
+                }
+                glfwSetWindowShouldClose(window, GLFW_TRUE);
+            }
+            if (opt.quitAfterFrames > 0 && frames >= opt.quitAfterFrames) glfwSetWindowShouldClose(window, GLFW_TRUE);
+            glfwSwapBuffers(window);
+        }
+    }
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    glfwDestroyWindow(window);
+    glfwTerminate();
+    return rc;
+}

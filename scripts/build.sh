@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# Configures and builds MoMask Studio into ./build (Release-with-debug-info, Ninja, 2 jobs).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+jobs=${MOMASK_JOBS:-2}
+cmake -S "$root" -B "$root/build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@"
+cmake --build "$root/build" -j "$jobs"

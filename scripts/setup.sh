@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package MoMask Studio needs. Safe to re-run: only missing packages are
+# installed, and nothing is fetched when all are present. Needs root (or sudo) when something is missing.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build ccache pkg-config
+  libtorch-dev libopenblas0-openmp          # OpenBLAS is mandatory: the reference BLAS is 33x slower
+  libsentencepiece-dev
+  libglfw3-dev libimgui-dev libglm-dev libtinygltf-dev libstb-dev nlohmann-json3-dev libcli11-dev
+  libgtest-dev
+  xvfb xauth libgl1-mesa-dri mesa-utils      # headless rendering for the app's tests
+  nodejs npm                                 # Khronos' glTF validator runs on node
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+else
+  echo "setup: all ${#packages[@]} packages present"
+fi
+
+# libtorch calls whatever libblas.so.3 points to: make sure it is OpenBLAS, not the reference BLAS.
+blas=$(readlink -f "$(ldconfig -p | awk '/libblas.so.3 .*x86-64/ {print $NF; exit}')" 2>/dev/null || true)
+case "$blas" in
+  *openblas*) ;;
+  *) echo "setup: warning: libblas.so.3 resolves to '$blas', not OpenBLAS; model code will be slow" >&2 ;;
+esac

@@ -1,0 +1,199 @@
+#include "ui/StudioApp.h"
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+
+#include <imgui.h>
+
+#include "engine/motion/Bvh.h"
+#include "engine/motion/ForwardKinematics.h"
+#include "engine/util/Error.h"
+
+namespace momask::ui {
+namespace {
+
+constexpr float kLeftWidth = 300.0f, kRightWidth = 280.0f, kBottomHeight = 120.0f;   // pixels, before DPI scale
+constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoResize |
+                                         ImGuiWindowFlags_NoBringToFrontOnFocus;
+
+struct PanelRects { ImVec2 leftPos, leftSize, rightPos, rightSize, bottomPos, bottomSize, viewPos, viewSize; };
+
+PanelRects layout() {
+    const ImGuiViewport* vp = ImGui::GetMainViewport();
+    const float s = ImGui::GetFontSize() / 13.0f;
+    const ImVec2 o = vp->WorkPos, size = vp->WorkSize;
+    const float left = kLeftWidth * s, right = kRightWidth * s, bottom = kBottomHeight * s;
+    PanelRects r;
+    r.leftPos = o;
+    r.leftSize = ImVec2(left, size.y - bottom);
+    r.rightPos = ImVec2(o.x + size.x - right, o.y);
+    r.rightSize = ImVec2(right, size.y - bottom);
+    r.bottomPos = ImVec2(o.x, o.y + size.y - bottom);
+    r.bottomSize = ImVec2(size.x, bottom);
+    r.viewPos = ImVec2(o.x + left, o.y);
+    r.viewSize = ImVec2(std::max(1.0f, size.x - left - right), std::max(1.0f, size.y - bottom));
+    return r;
+}
+
+}  // namespace
+
+StudioApp::StudioApp() : renderer_(std::make_unique<render::SceneRenderer>()) {}
+
+bool StudioApp::openBvh(const std::string& path) {
+    try {
+        motion::Motion m = motion::readBvh(path);
+        positions_ = motion::jointPositions(m);
+        motion_ = std::move(m);
+        motionName_ = std::filesystem::path(path).filename().string();
+        playback_.setDuration(motion_->durationSeconds(), motion_->fps());
+        playback_.seek(0.0f);
+        playback_.setPlaying(true);
+        std::snprintf(openPath_, sizeof openPath_, "%s", path.c_str());
+        frameCharacter();
+        notifications_.push(Notifications::Kind::Info, "Opened " + motionName_);
+        return true;
+    } catch (const std::exception& e) {
+        notifications_.push(Notifications::Kind::Error, e.what());
+        return false;
+    }
+}
+
+void StudioApp::frameCharacter() {
+    if (positions_.empty()) return;
+    glm::vec3 lo(1e9f), hi(-1e9f);
+    for (const glm::vec3& p : positions_[playback_.frame()]) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    camera_.frame(lo, hi);
+}
+
+render::SceneContent StudioApp::sceneAt(int frame) const {
+    render::SceneContent scene;
+    if (!motion_ || positions_.empty()) return scene;
+    render::StickPose figure;
+    figure.positions = positions_[frame];
+    for (int j = 0; j < motion_->jointCount(); ++j) figure.parents.push_back(motion_->skeleton().parent(j));
+    scene.figures.push_back(std::move(figure));
+    if (showTrail_)
+        for (const auto& pose : positions_) scene.trail.push_back({pose[0].x, 0.0f, pose[0].z});
+    return scene;
+}
+
+void StudioApp::handleShortcuts() {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.WantTextInput) return;
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space))) playback_.togglePlay();
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow))) playback_.step(1);
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow))) playback_.step(-1);
+    // ImGui 1.86 names only a few letter keys (not F); the GLFW backend indexes keys by GLFW codes, which are ASCII for letters.
+    if (ImGui::IsKeyPressed('F')) frameCharacter();
+}
+
+void StudioApp::drawMenu() {
+    if (!ImGui::BeginMainMenuBar()) return;
+    if (ImGui::BeginMenu("View")) {
+        ImGui::MenuItem("Follow character", nullptr, &followCharacter_);
+        ImGui::MenuItem("Root trail", nullptr, &showTrail_);
+        if (ImGui::MenuItem("Frame character", "F")) frameCharacter();
+        ImGui::EndMenu();
+    }
+    ImGui::EndMainMenuBar();
+}
+
+void StudioApp::drawLeftPanel() {
+    const PanelRects r = layout();
+    ImGui::SetNextWindowPos(r.leftPos);
+    ImGui::SetNextWindowSize(r.leftSize);
+    ImGui::Begin("Motion", nullptr, kPanelFlags);
+    ImGui::TextUnformatted("Open a BVH file (or drop one on the window)");
+    ImGui::SetNextItemWidth(-1);
+    const bool enter = ImGui::InputText("##path", openPath_, sizeof openPath_, ImGuiInputTextFlags_EnterReturnsTrue);
+    if (ImGui::Button("Open") || enter) openBvh(openPath_);
+    ImGui::End();
+}
+
+void StudioApp::drawRightPanel() {
+    const PanelRects r = layout();
+    ImGui::SetNextWindowPos(r.rightPos);
+    ImGui::SetNextWindowSize(r.rightSize);
+    ImGui::Begin("Properties", nullptr, kPanelFlags);
+    if (motion_) {
+        ImGui::Text("%s", motionName_.c_str());
+        ImGui::Text("%d joints, %d frames at %.0f fps", motion_->jointCount(), motion_->frameCount(), motion_->fps());
+        ImGui::Text("%.2f s", motion_->durationSeconds());
+    } else {
+        ImGui::TextDisabled("No motion loaded");
+    }
+    ImGui::Separator();
+    ImGui::Checkbox("Follow character", &followCharacter_);
+    ImGui::Checkbox("Root trail", &showTrail_);
+    ImGui::End();
+}
+
+void StudioApp::drawBottomPanel() {
+    const PanelRects r = layout();
+    ImGui::SetNextWindowPos(r.bottomPos);
+    ImGui::SetNextWindowSize(r.bottomSize);
+    ImGui::Begin("Playback", nullptr, kPanelFlags);
+    if (ImGui::Button(playback_.playing() ? "Pause" : "Play")) playback_.togglePlay();
+    ImGui::SameLine();
+    ImGui::Checkbox("Loop", &playback_.loop());
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(120);
+    ImGui::SliderFloat("Speed", &playback_.speed(), 0.1f, 2.0f, "%.2fx");
+    ImGui::SameLine();
+    ImGui::Text("frame %d / %d   %.2f s / %.2f s", playback_.frame(), std::max(0, playback_.frameCount() - 1), playback_.time(),
+                playback_.duration());
+    float t = playback_.time();
+    ImGui::SetNextItemWidth(-1);
+    if (ImGui::SliderFloat("##scrub", &t, 0.0f, std::max(0.0f, playback_.duration()), "%.2f s")) {
+        playback_.setPlaying(false);
+        playback_.seek(t);
+    }
+    ImGui::End();
+}
+
+void StudioApp::handleViewportMouse() {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (!ImGui::IsItemHovered()) return;
+    const float h = std::max(1.0f, ImGui::GetItemRectSize().y);
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) camera_.orbit(-io.MouseDelta.x * 0.01f, io.MouseDelta.y * 0.01f);
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Middle) || ImGui::IsMouseDragging(ImGuiMouseButton_Right))
+        camera_.pan(io.MouseDelta.x / h, io.MouseDelta.y / h);
+    if (io.MouseWheel != 0.0f) camera_.zoom(io.MouseWheel > 0 ? 0.9f : 1.0f / 0.9f);
+}
+
+void StudioApp::drawViewport() {
+    const PanelRects r = layout();
+    ImGui::SetNextWindowPos(r.viewPos);
+    ImGui::SetNextWindowSize(r.viewSize);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+    ImGui::Begin("Viewport", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    const float scale = ImGui::GetIO().DisplayFramebufferScale.x;
+    viewportTarget_.resize(static_cast<int>(avail.x * scale), static_cast<int>(avail.y * scale));
+    if (followCharacter_ && !positions_.empty()) {
+        const glm::vec3 root = positions_[playback_.frame()][0];
+        camera_.target = glm::vec3(root.x, camera_.target.y, root.z);
+    }
+    renderer_->render(viewportTarget_, camera_, sceneAt(playback_.frame()));
+    ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(viewportTarget_.colorTexture())), avail, ImVec2(0, 1), ImVec2(1, 0));
+    handleViewportMouse();
+    ImGui::End();
+    ImGui::PopStyleVar();
+}
+
+void StudioApp::frame(float dt, double now) {
+    playback_.advance(dt);
+    handleShortcuts();
+    drawMenu();
+    drawLeftPanel();
+    drawRightPanel();
+    drawBottomPanel();
+    drawViewport();
+    notifications_.draw(now);
+}
+
+}  // namespace momask::ui
