@@ -3,9 +3,9 @@
 #include <string>
 
 #include "app/cli/Command.h"
+#include "engine/features/FeatureCodec.h"
 #include "engine/features/RoundTrip.h"
 #include "engine/motion/Bvh.h"
-#include "engine/motion/ForwardKinematics.h"
 
 namespace momask::cli {
 namespace {
@@ -44,9 +44,16 @@ void addBvhCommands(CLI::App& app) {
     roundtrip->add_option("IN", inPath, "input BVH")->required()->check(CLI::ExistingFile);
     roundtrip->add_option("OUT", outPath, "output BVH")->required();
     roundtrip->callback([] {
-        const features::RoundTripResult r = features::roundTripBvh(inPath, outPath);
-        std::printf("%s -> %s: %d frames, joint-position error max %.4f cm, mean %.5f cm\n", inPath.c_str(),
-                    outPath.c_str(), r.frames, r.maxErrorCm, r.meanErrorCm);
+        const motion::Motion source = motion::readBvh(inPath);
+        const features::FeatureCodec codec(source.skeleton());
+        features::FeatureAnchor anchor;
+        const features::FeatureRows rows = codec.encode(source, &anchor);
+        motion::writeBvh(codec.decode(rows, source.fps(), &anchor), outPath);
+        const features::PositionError e = features::comparePositions(source, motion::readBvh(outPath));
+        std::printf("%s -> %d x %d feature rows -> %s\njoint-position error over %d frames x %d joints: max %.4f cm "
+                    "(frame %d, joint %s), mean %.5f cm\n",
+                    inPath.c_str(), rows.frames, rows.layout.dim(), outPath.c_str(), e.frames, e.joints, e.maxCm,
+                    e.worstFrame, source.skeleton().joint(e.worstJoint).name.c_str(), e.meanCm);
     });
 }
 
