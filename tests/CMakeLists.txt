@@ -16,13 +16,16 @@ if(EXISTS "${MOMASK_SHARED_DATA}/extract.sh")
 endif()
 set(MOMASK_TEST_ENV "MOMASK_MOCAP_DIR=${MOMASK_MOCAP_DIR};MOMASK_TEST_TMP=${CMAKE_BINARY_DIR}/test-tmp")
 
-add_library(momask_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/TestData.cpp)
+# Shared fixtures: scratch folders, the mocap location, synthetic motions made in code.
+set(TEST_SUPPORT_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/TestData.cpp ${CMAKE_CURRENT_SOURCE_DIR}/engine/SyntheticMotion.cpp)
+add_library(momask_test_support STATIC ${TEST_SUPPORT_SOURCES})
 target_include_directories(momask_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(momask_test_support PUBLIC GTest::gtest)
+target_link_libraries(momask_test_support PUBLIC GTest::gtest momask_engine)
 
 # One test executable per room; tests/<room>/*.cpp are globbed.
 function(momask_test_suite room)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/*.cpp)
+  list(REMOVE_ITEM sources ${TEST_SUPPORT_SOURCES})
   if(NOT sources)
     return()
   endif()
@@ -35,4 +38,17 @@ endfunction()
 momask_test_suite(engine momask_engine)
 if(TARGET momask_model)
   momask_test_suite(model momask_model)
+endif()
+
+# The executables, driven as a user would: the CLI's exit codes and messages, the app under Xvfb.
+if(TARGET momask-studio)
+  momask_test_suite(app momask_render)
+  if(TARGET app_tests)
+    target_compile_definitions(app_tests PRIVATE MOMASK_STUDIO_EXE="$<TARGET_FILE:momask-studio>"
+                                                 MOMASK_CLI_EXE="$<TARGET_FILE:momask>")
+    add_dependencies(app_tests momask-studio momask)
+    find_package(PkgConfig REQUIRED)
+    pkg_check_modules(STB_TESTS REQUIRED IMPORTED_TARGET stb)
+    target_link_libraries(app_tests PRIVATE PkgConfig::STB_TESTS)
+  endif()
 endif()

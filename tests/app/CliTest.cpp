@@ -1,0 +1,103 @@
+// Drives the `momask` command line as a user would: exit codes, one-line errors, printed results.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "TestData.h"
+#include "engine/SyntheticMotion.h"
+#include "engine/motion/Bvh.h"
+
+namespace {
+
+struct Run {
+    int exitCode = 0;
+    std::string out;   // stdout and stderr together
+};
+
+Run momask(const std::string& args) {
+    const std::string cmd = "'" MOMASK_CLI_EXE "' " + args + " 2>&1";
+    Run r;
+    FILE* pipe = popen(cmd.c_str(), "r");
+    char buffer[4096];
+    size_t n;
+    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
+    const int status = pclose(pipe);
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+int lines(const std::string& s) {
+    int n = 0;
+    for (char c : s) n += c == '\n';
+    return n;
+}
+
+}  // namespace
+
+TEST(Cli, HelpOnEveryCommand) {
+    for (const std::string cmd : {"", "bvh", "bvh info", "bvh roundtrip", "dataset", "dataset build", "dataset captions"}) {
+        const Run r = momask(cmd + " --help");
+        EXPECT_EQ(r.exitCode, 0) << cmd;
+        EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd << ": " << r.out;
+    }
+}
+
+TEST(Cli, BrokenBvhIsOneClearLine) {
+    const auto dir = momask::test::scratchDir();
+    std::ofstream(dir / "bad.bvh") << "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation\n";
+    const Run r = momask("bvh info '" + (dir / "bad.bvh").string() + "'");
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_EQ(lines(r.out), 1) << r.out;
+    EXPECT_NE(r.out.find("bad.bvh:"), std::string::npos) << r.out;
+}
+
+TEST(Cli, MissingFileAndUnknownCommandFail) {
+    EXPECT_NE(momask("bvh info /nonexistent/file.bvh").exitCode, 0);
+    EXPECT_NE(momask("frobnicate").exitCode, 0);
+}
+
+TEST(Cli, InfoAndRoundTripOfASyntheticTake) {
+    const auto dir = momask::test::scratchDir();
+    const auto character = momask::test::bandaiLikeCharacter();
+    momask::motion::writeBvh(momask::test::walkingMotion(character, 120, 30.0f), dir / "walk.bvh");
+    const Run info = momask("bvh info '" + (dir / "walk.bvh").string() + "'");
+    ASSERT_EQ(info.exitCode, 0) << info.out;
+    EXPECT_NE(info.out.find("frames 120 at 30 fps"), std::string::npos) << info.out;
+    EXPECT_NE(info.out.find("root 'Hips'"), std::string::npos) << info.out;
+
+    const Run rt = momask("bvh roundtrip '" + (dir / "walk.bvh").string() + "' '" + (dir / "out.bvh").string() + "'");
+    ASSERT_EQ(rt.exitCode, 0) << rt.out;
+    double maxCm = -1, meanCm = -1;
+    const size_t at = rt.out.find("max ");
+    ASSERT_NE(at, std::string::npos) << rt.out;
+    std::sscanf(rt.out.c_str() + at, "max %lf cm", &maxCm);
+    std::sscanf(rt.out.c_str() + rt.out.find("mean "), "mean %lf cm", &meanCm);
+    EXPECT_GE(maxCm, 0.0);
+    EXPECT_LT(maxCm, 0.5);
+    EXPECT_LT(meanCm, 0.1);
+    EXPECT_TRUE(std::filesystem::exists(dir / "out.bvh"));
+}
+
+TEST(Cli, DatasetBuildAndCaptionsOnAPlainFolder) {
+    const auto dir = momask::test::scratchDir();
+    const auto character = momask::test::bandaiLikeCharacter();
+    std::filesystem::create_directories(dir / "takes" / "mine");
+    for (int i = 0; i < 3; ++i) {
+        const std::string stem = "walk_" + std::to_string(i);
+        momask::motion::writeBvh(momask::test::walkingMotion(character, 150, 30.0f), dir / "takes" / "mine" / (stem + ".bvh"));
+        std::ofstream(dir / "takes" / "mine" / (stem + ".txt")) << "a person walks forward at an easy pace\nsomeone strolls ahead\n";
+    }
+    const Run built = momask("dataset build --root '" + (dir / "takes").string() + "' --out '" + (dir / "ds").string() + "'");
+    ASSERT_EQ(built.exitCode, 0) << built.out;
+    EXPECT_NE(built.out.find("clips            6 (3 originals + 3 mirrored)"), std::string::npos) << built.out;
+    const Run again = momask("dataset build --root '" + (dir / "takes").string() + "' --out '" + (dir / "ds").string() + "'");
+    EXPECT_NE(again.out.find("loaded from cache"), std::string::npos) << again.out;
+
+    const Run caps = momask("dataset captions walk_1 --data '" + (dir / "ds").string() + "'");
+    ASSERT_EQ(caps.exitCode, 0) << caps.out;
+    EXPECT_NE(caps.out.find("[human] someone strolls ahead"), std::string::npos) << caps.out;
+    EXPECT_NE(momask("dataset captions nope --data '" + (dir / "ds").string() + "'").exitCode, 0);
+}

@@ -1,0 +1,88 @@
+// Runs momask-studio under Xvfb as a user would and looks at what it draws.
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <stb_image.h>
+
+#include "TestData.h"
+#include "engine/SyntheticMotion.h"
+#include "engine/motion/Bvh.h"
+
+namespace {
+
+struct Image {
+    int width = 0, height = 0;
+    std::vector<unsigned char> rgb;
+    const unsigned char* at(int x, int y) const { return &rgb[(static_cast<size_t>(y) * width + x) * 3]; }
+};
+
+Image loadPng(const std::filesystem::path& path) {
+    Image img;
+    int channels = 0;
+    unsigned char* data = stbi_load(path.c_str(), &img.width, &img.height, &channels, 3);
+    if (!data) return img;
+    img.rgb.assign(data, data + static_cast<size_t>(img.width) * img.height * 3);
+    stbi_image_free(data);
+    return img;
+}
+
+int runStudio(const std::string& args, const std::filesystem::path& log) {
+    const std::string cmd = "xvfb-run -a -s '-screen 0 1280x720x24' '" MOMASK_STUDIO_EXE "' " + args + " > '" + log.string() + "' 2>&1";
+    return std::system(cmd.c_str());
+}
+
+// Pixels of the stick figure's colour (orange: red high, blue low) inside a rectangle.
+int figurePixels(const Image& img, int x0, int y0, int x1, int y1) {
+    int n = 0;
+    for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) {
+            const unsigned char* p = img.at(x, y);
+            if (p[0] > 180 && p[1] > 100 && p[1] < 200 && p[2] < 110) ++n;
+        }
+    return n;
+}
+
+int differingPixels(const Image& a, const Image& b) {
+    int n = 0;
+    for (size_t i = 0; i + 2 < a.rgb.size(); i += 3)
+        if (std::abs(a.rgb[i] - b.rgb[i]) + std::abs(a.rgb[i + 1] - b.rgb[i + 1]) + std::abs(a.rgb[i + 2] - b.rgb[i + 2]) > 30) ++n;
+    return n;
+}
+
+}  // namespace
+
+TEST(Studio, OpensAndClosesCleanly) {
+    const auto dir = momask::test::scratchDir();
+    EXPECT_EQ(runStudio("--quit-after-frames 10 --size 1280x720", dir / "log.txt"), 0);
+}
+
+TEST(Studio, ScreenshotShowsTheFigureAndItMoves) {
+    const auto dir = momask::test::scratchDir();
+    const auto character = momask::test::bandaiLikeCharacter();
+    momask::motion::writeBvh(momask::test::walkingMotion(character, 90, 30.0f), dir / "walk.bvh");
+    const std::string open = "--open '" + (dir / "walk.bvh").string() + "' --size 1280x720 ";
+    ASSERT_EQ(runStudio(open + "--frame 0 --screenshot '" + (dir / "a.png").string() + "'", dir / "a.txt"), 0);
+    ASSERT_EQ(runStudio(open + "--frame 45 --screenshot '" + (dir / "b.png").string() + "'", dir / "b.txt"), 0);
+    const Image a = loadPng(dir / "a.png"), b = loadPng(dir / "b.png");
+    ASSERT_EQ(a.width, 1280);
+    ASSERT_EQ(a.height, 720);
+    // The viewport is the centre of the window, between the side panels and above the timeline.
+    EXPECT_GT(figurePixels(a, 320, 40, 960, 560), 200) << "no stick figure drawn in the viewport";
+    EXPECT_GT(differingPixels(a, b), 100) << "frames 0 and 45 of a walk look the same";
+}
+
+TEST(Studio, BadFileIsAnErrorNotACrash) {
+    const auto dir = momask::test::scratchDir();
+    {
+        std::FILE* f = std::fopen((dir / "broken.bvh").c_str(), "w");
+        std::fputs("HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0\n", f);
+        std::fclose(f);
+    }
+    const int rc = runStudio("--open '" + (dir / "broken.bvh").string() + "' --screenshot '" + (dir / "c.png").string() + "'",
+                             dir / "log.txt");
+    EXPECT_NE(rc, 0) << "a screenshot of a broken file must report failure";
+    EXPECT_TRUE(std::filesystem::exists(dir / "c.png")) << "the app must still render (and not crash)";
+}
