@@ -1,0 +1,283 @@
+#include "engine/data/DatasetCache.h"
+
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <unordered_map>
+
+#include "engine/data/FileIo.h"
+#include "engine/data/StableHash.h"
+#include "engine/util/Error.h"
+
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the dataset cache is written in host byte order");
+
+namespace momask::data {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr char kMagic[8] = {'M', 'M', 'D', 'S', 'C', 'A', 'C', 'H'};
+constexpr size_t kHeaderBytes = 40;
+
+class Writer {
+public:
+    template <typename T>
+    void pod(const T& value) {
+        bytes_.append(reinterpret_cast<const char*>(&value), sizeof(T));
+    }
+    void floats(const float* values, size_t count) {
+        bytes_.append(reinterpret_cast<const char*>(values), count * sizeof(float));
+    }
+    void str(const std::string& text) {
+        pod(static_cast<uint32_t>(text.size()));
+        bytes_.append(text);
+    }
+    void count(size_t n) { pod(static_cast<uint32_t>(n)); }
+    std::string& bytes() { return bytes_; }
+
+private:
+    std::string bytes_;
+};
+
+class Reader {
+public:
+    Reader(const char* data, size_t size, const fs::path& file) : data_(data), size_(size), file_(file) {}
+
+    template <typename T>
+    T pod(const char* what) {
+        T value;
+        std::memcpy(&value, take(sizeof(T), what), sizeof(T));
+        return value;
+    }
+    const char* take(uint64_t bytes, const char* what) {
+        if (bytes > size_ - position_)
+            throw errorAt(file_.string(), 0,
+                          "corrupt cache: " + std::string(what) + " needs " + std::to_string(bytes) + " bytes at payload byte " +
+                              std::to_string(position_) + " but only " + std::to_string(size_ - position_) + " remain");
+        const char* at = data_ + position_;
+        position_ += bytes;
+        return at;
+    }
+    std::string str(const char* what) {
+        const uint32_t length = pod<uint32_t>(what);
+        return std::string(take(length, what), length);
+    }
+    bool atEnd() const { return position_ == size_; }
+    size_t position() const { return position_; }
+    Error error(const std::string& message) const {
+        return errorAt(file_.string(), 0, "corrupt cache at payload byte " + std::to_string(position_) + ": " + message);
+    }
+
+private:
+    const char* data_;
+    size_t size_;
+    size_t position_ = 0;
+    const fs::path& file_;
+};
+
+std::string skeletonBytes(const motion::Skeleton& skeleton) {
+    Writer out;
+    out.count(skeleton.jointCount());
+    for (const motion::Joint& joint : skeleton.joints()) {
+        out.str(joint.name);
+        out.pod(static_cast<int32_t>(joint.parent));
+        out.floats(&joint.offset.x, 3);
+        out.pod(static_cast<uint8_t>(joint.endSite.has_value()));
+        const glm::vec3 end = joint.endSite.value_or(glm::vec3(0.0f));
+        out.floats(&end.x, 3);
+        out.str(joint.rotationOrder);
+    }
+    return std::move(out.bytes());
+}
+
+motion::Skeleton readSkeleton(Reader& in) {
+    const uint32_t joints = in.pod<uint32_t>("skeleton joint count");
+    std::vector<motion::Joint> list(joints);
+    for (motion::Joint& joint : list) {
+        joint.name = in.str("joint name");
+        joint.parent = in.pod<int32_t>("joint parent");
+        std::memcpy(&joint.offset.x, in.take(12, "joint offset"), 12);
+        const bool hasEnd = in.pod<uint8_t>("end site flag") != 0;
+        glm::vec3 end;
+        std::memcpy(&end.x, in.take(12, "end site"), 12);
+        if (hasEnd) joint.endSite = end;
+        joint.rotationOrder = in.str("rotation order");
+    }
+    try {
+        return motion::Skeleton(std::move(list));
+    } catch (const Error& e) {
+        throw in.error(std::string("invalid skeleton: ") + e.what());
+    }
+}
+
+std::string readFile(const fs::path& file, size_t limit) {
+    std::unique_ptr<FILE, int (*)(FILE*)> in(std::fopen(file.c_str(), "rb"), &std::fclose);
+    if (!in) throw errorAt(file.string(), 0, "cannot open dataset cache");
+    std::string bytes;
+    if (limit == SIZE_MAX) {
+        std::error_code error;
+        const auto size = fs::file_size(file, error);
+        if (error) throw errorAt(file.string(), 0, "cannot read size: " + error.message());
+        limit = static_cast<size_t>(size);
+    }
+    bytes.resize(limit);
+    bytes.resize(std::fread(bytes.data(), 1, limit, in.get()));
+    return bytes;
+}
+
+DatasetCacheHeader parseHeader(const std::string& bytes, const fs::path& file) {
+    if (bytes.size() < kHeaderBytes)
+        throw errorAt(file.string(), 0, "not a dataset cache: " + std::to_string(bytes.size()) + " bytes, the header alone has " +
+                                            std::to_string(kHeaderBytes));
+    if (std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0) throw errorAt(file.string(), 0, "not a dataset cache (bad magic)");
+    Reader in(bytes.data() + sizeof(kMagic), kHeaderBytes - sizeof(kMagic), file);
+    DatasetCacheHeader header;
+    header.version = in.pod<uint32_t>("version");
+    in.pod<uint32_t>("reserved");
+    header.fingerprint = in.pod<uint64_t>("fingerprint");
+    header.payloadBytes = in.pod<uint64_t>("payload size");
+    header.checksum = in.pod<uint64_t>("checksum");
+    return header;
+}
+
+}  // namespace
+
+void writeDatasetCache(const Dataset& dataset, uint64_t fingerprint, const fs::path& file) {
+    Writer payload;
+    payload.count(static_cast<size_t>(dataset.takes));
+
+    std::unordered_map<std::string, uint32_t> skeletonIndex;
+    std::vector<const std::string*> skeletons;
+    std::vector<uint32_t> clipSkeleton;
+    clipSkeleton.reserve(dataset.clips.size());
+    for (const Clip& clip : dataset.clips) {
+        auto [it, added] = skeletonIndex.emplace(skeletonBytes(clip.motion.skeleton()), static_cast<uint32_t>(skeletons.size()));
+        if (added) skeletons.push_back(&it->first);
+        clipSkeleton.push_back(it->second);
+    }
+    payload.count(skeletons.size());
+    for (const std::string* bytes : skeletons) payload.bytes() += *bytes;
+
+    payload.count(dataset.clips.size());
+    for (size_t c = 0; c < dataset.clips.size(); ++c) {
+        const Clip& clip = dataset.clips[c];
+        payload.str(clip.id);
+        payload.str(clip.source);
+        payload.str(clip.dataset);
+        payload.str(clip.scenario);
+        payload.pod(static_cast<uint8_t>(clip.mirrored));
+        payload.pod(static_cast<uint8_t>(clip.split));
+        payload.pod(static_cast<uint8_t>(clip.labels.has_value()));
+        if (clip.labels) {
+            payload.str(clip.labels->content);
+            payload.str(clip.labels->style);
+        }
+        payload.pod(static_cast<int32_t>(clip.firstFrame));
+        payload.pod(static_cast<int32_t>(clip.endFrame));
+        payload.count(clip.captions.size());
+        for (const Caption& caption : clip.captions) {
+            payload.pod(static_cast<uint8_t>(caption.human));
+            payload.str(caption.text);
+        }
+        const motion::Motion& m = clip.motion;
+        payload.pod(clipSkeleton[c]);
+        payload.count(static_cast<size_t>(m.frameCount()));
+        payload.pod(m.fps());
+        for (int t = 0; t < m.frameCount(); ++t) payload.floats(&m.rootPosition(t).x, 3);
+        for (int t = 0; t < m.frameCount(); ++t)
+            for (int j = 0; j < m.jointCount(); ++j) {
+                const glm::quat& q = m.localRotation(t, j);
+                const float wxyz[4] = {q.w, q.x, q.y, q.z};
+                payload.floats(wxyz, 4);
+            }
+    }
+    payload.count(dataset.skipped.size());
+    for (const SkippedFile& skipped : dataset.skipped) {
+        payload.str(skipped.path);
+        payload.str(skipped.reason);
+    }
+
+    const std::string& body = payload.bytes();
+    Writer header;
+    header.bytes().append(kMagic, sizeof(kMagic));
+    header.pod(kDatasetCacheVersion);
+    header.pod(uint32_t{0});
+    header.pod(fingerprint);
+    header.pod(static_cast<uint64_t>(body.size()));
+    header.pod(checksum64(body.data(), body.size()));
+    writeFileAtomic(file, {header.bytes(), body});
+}
+
+DatasetCacheHeader readDatasetCacheHeader(const fs::path& file) { return parseHeader(readFile(file, kHeaderBytes), file); }
+
+Dataset readDatasetCache(const fs::path& file, DatasetCacheHeader* headerOut) {
+    const std::string bytes = readFile(file, SIZE_MAX);
+    const DatasetCacheHeader header = parseHeader(bytes, file);
+    if (headerOut) *headerOut = header;
+    if (header.version != kDatasetCacheVersion)
+        throw errorAt(file.string(), 0, "dataset cache version " + std::to_string(header.version) + ", this build reads version " +
+                                            std::to_string(kDatasetCacheVersion));
+    if (bytes.size() - kHeaderBytes != header.payloadBytes)
+        throw errorAt(file.string(), 0, "truncated dataset cache: the header announces " + std::to_string(header.payloadBytes) +
+                                            " payload bytes, the file holds " + std::to_string(bytes.size() - kHeaderBytes));
+    const char* body = bytes.data() + kHeaderBytes;
+    if (checksum64(body, header.payloadBytes) != header.checksum)
+        throw errorAt(file.string(), 0, "corrupt dataset cache: payload checksum mismatch");
+
+    Reader in(body, header.payloadBytes, file);
+    Dataset dataset;
+    dataset.takes = static_cast<int>(in.pod<uint32_t>("take count"));
+    std::vector<motion::Skeleton> skeletons(in.pod<uint32_t>("skeleton count"));
+    for (motion::Skeleton& skeleton : skeletons) skeleton = readSkeleton(in);
+
+    dataset.clips.resize(in.pod<uint32_t>("clip count"));
+    for (Clip& clip : dataset.clips) {
+        clip.id = in.str("clip id");
+        clip.source = in.str("clip source");
+        clip.dataset = in.str("clip dataset");
+        clip.scenario = in.str("clip scenario");
+        clip.mirrored = in.pod<uint8_t>("mirrored flag") != 0;
+        const uint8_t split = in.pod<uint8_t>("split");
+        if (split >= kSplitCount) throw in.error("split " + std::to_string(split) + " of clip " + clip.id);
+        clip.split = static_cast<Split>(split);
+        if (in.pod<uint8_t>("labels flag") != 0) {
+            ClipLabels labels;
+            labels.content = in.str("content label");
+            labels.style = in.str("style label");
+            clip.labels = std::move(labels);
+        }
+        clip.firstFrame = in.pod<int32_t>("first frame");
+        clip.endFrame = in.pod<int32_t>("end frame");
+        clip.captions.resize(in.pod<uint32_t>("caption count"));
+        for (Caption& caption : clip.captions) {
+            caption.human = in.pod<uint8_t>("caption flag") != 0;
+            caption.text = in.str("caption");
+        }
+        const uint32_t skeleton = in.pod<uint32_t>("skeleton index");
+        if (skeleton >= skeletons.size()) throw in.error("skeleton index " + std::to_string(skeleton) + " of clip " + clip.id);
+        const uint32_t frames = in.pod<uint32_t>("frame count");
+        const float fps = in.pod<float>("fps");
+        if (!(fps > 0.0f)) throw in.error("frame rate of clip " + clip.id);
+        const int joints = skeletons[skeleton].jointCount();
+        const char* root = in.take(uint64_t{frames} * 3 * sizeof(float), "root positions");
+        const char* rotations = in.take(uint64_t{frames} * joints * 4 * sizeof(float), "rotations");
+        clip.motion = motion::Motion(skeletons[skeleton], static_cast<int>(frames), fps);
+        for (uint32_t t = 0; t < frames; ++t) std::memcpy(&clip.motion.rootPosition(t).x, root + t * 12, 12);
+        for (uint32_t t = 0; t < frames; ++t)
+            for (int j = 0; j < joints; ++j) {
+                float wxyz[4];
+                std::memcpy(wxyz, rotations + (static_cast<size_t>(t) * joints + j) * 16, 16);
+                clip.motion.localRotation(t, j) = glm::quat(wxyz[0], wxyz[1], wxyz[2], wxyz[3]);
+            }
+    }
+    dataset.skipped.resize(in.pod<uint32_t>("skipped count"));
+    for (SkippedFile& skipped : dataset.skipped) {
+        skipped.path = in.str("skipped path");
+        skipped.reason = in.str("skip reason");
+    }
+    if (!in.atEnd()) throw in.error("unexpected bytes after the last record");
+    return dataset;
+}
+
+}  // namespace momask::data
