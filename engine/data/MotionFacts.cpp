@@ -48,7 +48,18 @@ int requireJoint(const motion::Skeleton& skeleton, const char* role, std::initia
 struct BodyJoints {
     int hips = 0, neck = 0, head = 0;
     int shoulder[2]{}, hand[2]{}, upperLeg[2]{}, foot[2]{};   // [0] left, [1] right
+    glm::vec3 handAxis[2]{};   // unit direction from the wrist to the fingers, in the hand joint's frame
 };
+
+// The hand's own direction: its End Site, else its first child, else the continuation of the forearm
+// (its offset from the parent read in its own frame; exact when the wrist is straight).
+glm::vec3 handAxis(const motion::Skeleton& s, int hand) {
+    const motion::Joint& j = s.joint(hand);
+    glm::vec3 axis = j.offset;
+    if (j.endSite && glm::length(*j.endSite) > 1e-6f) axis = *j.endSite;
+    else if (!s.children(hand).empty()) axis = s.joint(s.children(hand).front()).offset;
+    return glm::length(axis) > 1e-6f ? glm::normalize(axis) : glm::vec3(0.0f);
+}
 
 BodyJoints resolveJoints(const motion::Skeleton& s) {
     BodyJoints b;
@@ -72,6 +83,7 @@ BodyJoints resolveJoints(const motion::Skeleton& s) {
     b.foot[0] = requireJoint(s, "left foot", {"Foot_L", "LeftFoot", "left_ankle", "foot_l", "LeftAnkle", "L_Foot", "lfoot"});
     b.foot[1] = requireJoint(s, "right foot", {"Foot_R", "RightFoot", "right_ankle", "foot_r", "RightAnkle", "R_Foot",
                                                "rfoot"});
+    for (int side = 0; side < 2; ++side) b.handAxis[side] = handAxis(s, b.hand[side]);
     return b;
 }
 
@@ -177,6 +189,7 @@ struct Context {
     int frames;
     float scale;                     // body scale
     std::vector<Track> tracks;       // [J][T]
+    Track fingertip[2];              // [T] wrist + handLengthCm along the hand's axis, left and right
     std::vector<glm::vec3> left;     // [T] unit horizontal left axis
     std::vector<glm::vec3> forward;  // [T] unit horizontal forward axis
     int framesFor(float secondsValue) const { return std::max(1, static_cast<int>(std::lround(secondsValue * fps))); }
@@ -261,14 +274,16 @@ HandFacts analyseHand(const Context& c, const BodyJoints& b, int side) {
     h.peakAboveShoulderCm = -1e30f;
     std::vector<bool> raised(c.frames);
     std::vector<float> lateral(c.frames);
-    int aboveHeadFrames = 0;
+    int aboveShoulderFrames = 0, aboveHeadFrames = 0;
     for (int t = 0; t < c.frames; ++t) {
         const float rise = hand[t].y - shoulder[t].y;
         h.peakAboveShoulderCm = std::max(h.peakAboveShoulderCm, rise);
-        raised[t] = rise >= k.raiseMarginCm * c.scale;
+        raised[t] = rise >= k.raiseLevelCm * c.scale;
+        aboveShoulderFrames += rise >= k.aboveShoulderCm * c.scale ? 1 : 0;
         aboveHeadFrames += hand[t].y - head[t].y >= k.aboveHeadCm * c.scale ? 1 : 0;
-        lateral[t] = glm::dot(hand[t] - shoulder[t], c.left[t]);
+        lateral[t] = glm::dot(c.fingertip[side][t] - shoulder[t], c.left[t]);
     }
+    h.aboveShoulder = aboveShoulderFrames >= c.framesFor(k.minRaiseSeconds);
     h.aboveHead = aboveHeadFrames >= c.framesFor(k.minRaiseSeconds);
     const std::vector<FrameSpan> spans = runs(raised, c.framesFor(k.raiseGapSeconds), c.framesFor(k.minRaiseSeconds));
     if (spans.empty()) return h;
@@ -373,11 +388,15 @@ MotionFacts analyseMotion(const motion::Motion& motion, const MotionFactsConfig&
                                     chainLength(skeleton, b.upperLeg[1], b.foot[1]));
     if (!(legLength > 0.0f)) throw Error("analyseMotion: the legs of the skeleton have zero length");
 
-    Context c{config, motion.fps(), motion.frameCount(), legLength / kReferenceLegCm, {}, {}, {}};
+    Context c{config, motion.fps(), motion.frameCount(), legLength / kReferenceLegCm, {}, {}, {}, {}};
     c.tracks.assign(skeleton.jointCount(), Track(c.frames));
+    for (Track& tip : c.fingertip) tip.resize(c.frames);
     for (int t = 0; t < c.frames; ++t) {
-        const std::vector<glm::vec3> p = motion::forwardKinematics(motion, t).positions;
-        for (int j = 0; j < skeleton.jointCount(); ++j) c.tracks[j][t] = p[j];
+        const motion::GlobalPose pose = motion::forwardKinematics(motion, t);
+        for (int j = 0; j < skeleton.jointCount(); ++j) c.tracks[j][t] = pose.positions[j];
+        for (int side = 0; side < 2; ++side)
+            c.fingertip[side][t] = pose.positions[b.hand[side]] + pose.orientations[b.hand[side]] * b.handAxis[side] *
+                                                                      (config.handLengthCm * c.scale);
     }
     c.left.resize(c.frames);
     c.forward.resize(c.frames);

@@ -22,6 +22,11 @@
 //   upper leg  UpperLeg_L, LeftUpLeg, LeftUpperLeg, LeftThigh, left_hip, thigh_l, L_UpperLeg, LeftHip, lfemur
 //   foot       Foot_L, LeftFoot, left_ankle, foot_l, LeftAnkle, L_Foot, lfoot
 // (and the same with R / Right / right / r). A missing joint is a momask::Error naming it.
+//
+// Waving is measured at the fingertips, so that a wave of the wrist alone counts (the Bandai
+// skeleton ends at the wrist): fingertips = wrist + handLengthCm along the hand's axis, which is the
+// hand joint's End Site direction, else its first child's offset, else its own offset read in its
+// own frame (the forearm continued).
 #include <string>
 
 #include "engine/motion/Motion.h"
@@ -37,11 +42,14 @@ struct MotionFactsConfig {
     float minDisplacementCm = 30.0f;        // a net displacement shorter than this has no direction
     float edgeWindowSeconds = 0.3f;         // "at the start" / "at the end" windows; heading averaged over them
     float minTurnDegrees = 30.0f;           // |heading change| at least this = a turn
-    float raiseMarginCm = 5.0f;             // hand raised: wrist this far above its shoulder joint
+    float raiseLevelCm = -10.0f;            // hand raised: wrist at least this high relative to its shoulder
+                                            // joint (about shoulder height; a hanging arm is near -45)
+    float aboveShoulderCm = 5.0f;           // hand above the shoulder: wrist this far above the shoulder joint
     float aboveHeadCm = 15.0f;              // hand above the head: wrist this far above the head joint
-    float minRaiseSeconds = 0.3f;           // raised intervals shorter than this are ignored ...
+    float minRaiseSeconds = 0.5f;           // raised intervals shorter than this (arm swings) are ignored ...
     float raiseGapSeconds = 0.2f;           // ... after merging raised intervals separated by less than this
-    float waveAmplitudeCm = 6.0f;           // a wave reversal needs the hand to swing back at least this far
+    float handLengthCm = 18.0f;             // wrist to fingertips, along the hand's axis (see below)
+    float waveAmplitudeCm = 6.0f;           // a wave reversal needs the fingertips to swing back at least this far
     int minWaveReversals = 3;               // waving = at least this many reversals while raised
     float crouchRatio = 0.8f;               // crouching: hip height / leg length below this ...
     float minCrouchSeconds = 0.3f;          // ... for at least this long
@@ -64,14 +72,15 @@ struct TimeSpan {
 };
 
 struct HandFacts {
-    bool raised = false;                 // above the shoulder (raiseMarginCm) in some interval >= minRaiseSeconds
+    bool raised = false;                 // at shoulder height (raiseLevelCm) in some interval >= minRaiseSeconds
     TimeSpan raise;                      // the longest raised interval (zero when not raised)
     float raisedSeconds = 0.0f;          // total time in raised intervals
     int raiseCount = 0;                  // number of raised intervals
+    bool aboveShoulder = false;          // above the shoulder (aboveShoulderCm) for at least minRaiseSeconds in total
     bool aboveHead = false;              // above the head (aboveHeadCm) for at least minRaiseSeconds in total
     float peakAboveShoulderCm = 0.0f;    // max over frames of wrist height minus shoulder height (may be < 0)
     bool waves = false;                  // at least minWaveReversals reversals while raised
-    int waveReversals = 0;               // direction reversals of the lateral wrist offset, while raised
+    int waveReversals = 0;               // direction reversals of the fingertips' lateral offset, while raised
     float waveAmplitudeCm = 0.0f;        // median swing between successive reversals (0 without reversals)
     TimeSpan wave;                       // first to last reversal (zero when no reversal)
 };

@@ -51,6 +51,7 @@ TEST(MotionFacts, StandingStillHasNoMovementTurnOrRaise) {
     EXPECT_NEAR(f.initialHeadingDegrees, 0.0f, 0.5f);
     for (const auto* hand : {&f.leftHand, &f.rightHand}) {
         EXPECT_FALSE(hand->raised);
+        EXPECT_FALSE(hand->aboveShoulder);
         EXPECT_FALSE(hand->aboveHead);
         EXPECT_FALSE(hand->waves);
         EXPECT_LT(hand->peakAboveShoulderCm, -30.0f);   // arms hang down
@@ -131,7 +132,8 @@ TEST(MotionFacts, RaiseRightHandAndWaveThreeTimes) {
     EXPECT_TRUE(r.waves);
     EXPECT_GE(r.waveReversals, 5);   // three back-and-forth cycles: six extremes
     EXPECT_LE(r.waveReversals, 6);
-    EXPECT_NEAR(r.waveAmplitudeCm, 19.0f, 6.0f);
+    // Measured at the fingertips, 22.3 + 18 cm from the elbow, swinging between 120 and 180 deg.
+    EXPECT_NEAR(r.waveAmplitudeCm, 40.3f * std::sin(2.094f), 4.0f);
     EXPECT_GE(r.wave.start, 1.0f);
     EXPECT_LE(r.wave.end, 2.5f);
     EXPECT_FALSE(f.leftHand.raised);
@@ -143,13 +145,44 @@ TEST(MotionFacts, RaiseRightHandAndWaveThreeTimes) {
 TEST(MotionFacts, RaisingWithoutWavingIsNoWave) {
     MotionScript s;
     s.seconds = 3.0f;
-    s.raises = {{0, 0.5f, 2.5f, 0.0f, true}};
+    s.raises = {{0, 0.5f, 2.5f, 0.0f, 180.0f}};
     const auto f = factsOf(s);
     EXPECT_TRUE(f.leftHand.raised);
+    EXPECT_TRUE(f.leftHand.aboveShoulder);
     EXPECT_TRUE(f.leftHand.aboveHead);
     EXPECT_FALSE(f.leftHand.waves);
     EXPECT_LT(f.leftHand.waveReversals, 2);   // the arm passing overhead and back: at most one
     EXPECT_FALSE(f.rightHand.raised);
+}
+
+TEST(MotionFacts, RaiseToShoulderHeightIsRaisedButNotAboveTheShoulder) {
+    MotionScript s;
+    s.seconds = 2.0f;
+    s.raises = {{1, 0.5f, 1.5f, 0.0f, 90.0f}};
+    const auto f = factsOf(s);
+    EXPECT_TRUE(f.rightHand.raised);
+    EXPECT_FALSE(f.rightHand.aboveShoulder);
+    EXPECT_FALSE(f.rightHand.aboveHead);
+    EXPECT_NEAR(f.rightHand.peakAboveShoulderCm, 0.0f, 1.0f);
+}
+
+TEST(MotionFacts, BriefArmSwingsAreNotRaises) {
+    MotionScript s;
+    s.seconds = 3.0f;
+    s.raises = {{0, 0.5f, 0.9f, 0.0f, 120.0f}, {0, 1.5f, 1.9f, 0.0f, 120.0f}};   // 0.4 s each
+    EXPECT_FALSE(factsOf(s).leftHand.raised);
+}
+
+TEST(MotionFacts, WavingTheHandAtTheWristCounts) {
+    MotionScript s;
+    s.seconds = 3.0f;
+    s.raises = {{0, 0.5f, 2.5f, 1.5f, 150.0f, true}};
+    const auto f = factsOf(s);
+    EXPECT_TRUE(f.leftHand.raised);
+    EXPECT_TRUE(f.leftHand.waves);
+    EXPECT_GE(f.leftHand.waveReversals, 4);
+    EXPECT_NEAR(f.leftHand.waveAmplitudeCm, 18.0f * std::sin(2.094f), 3.0f);   // 18 cm hand, 120..180 deg
+    EXPECT_FALSE(f.rightHand.waves);
 }
 
 TEST(MotionFacts, TwoSeparateRaisesAreCounted) {

@@ -83,9 +83,9 @@ motion::Motion scriptedMotion(const SyntheticCharacter& character, const MotionS
         }
         for (const auto& r : script.raises) {
             const float outward = r.side == 0 ? 1.0f : -1.0f, lift = window(s, r.start, r.end, 0.15f);
-            add(limbs.upperArm[r.side], about(forwardAxis, outward * (r.overhead ? 180.0f : 150.0f) * lift));
+            add(limbs.upperArm[r.side], about(forwardAxis, outward * r.degrees * lift));
             if (r.waveHertz > 0.0f)
-                add(limbs.lowerArm[r.side],
+                add(r.wristWave ? limbs.hand[r.side] : limbs.lowerArm[r.side],
                     about(forwardAxis, outward * 30.0f * lift * std::sin(2.0f * kPi * r.waveHertz * (s - r.start))));
         }
         add(limbs.spine, about(leftAxis, script.leanDegrees));

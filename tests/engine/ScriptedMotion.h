@@ -9,10 +9,12 @@
 //          (0 forward, 90 left, 180 back). With `steps`, the legs swing in a 1.0 s gait cycle (60 %
 //          stance, each foot planted while the body moves over it): two steps per second.
 //   Turn   the heading changes linearly by `degrees` over [start, end].
-//   Raise  one arm (0 = left, 1 = right) is abducted sideways to 150 deg (180 with `overhead`),
-//          ramping over 0.15 s after `start` and before `end`, so the wrist is above the
-//          shoulder for about [start + 0.07, end - 0.07]; with `waveHertz` > 0 the forearm swings
-//          +-30 deg sideways at that rate from `start` to `end` (the wrist moves about 19 cm).
+//   Raise  one arm (0 = left, 1 = right) is abducted sideways by `degrees` (90 = hand at shoulder
+//          height, 150 = above the head, 180 = straight up), ramping over 0.15 s after `start`
+//          and before `end`, so at 150 deg the wrist is above the shoulder for about
+//          [start + 0.07, end - 0.07]; with `waveHertz` > 0 the forearm swings +-30 deg sideways
+//          at that rate from `start` to `end` (the wrist moves about 19 cm), or with `wristWave`
+//          only the hand swings +-30 deg at the wrist (the wrist itself stays still).
 //   Crouch thighs forward 60 deg, shins vertical, hips lowered to keep the feet down: hip height
 //          over leg length about 0.76, ramping over 0.2 s inside [start, end].
 //   leanDegrees  the spine (and everything above it) tilts forward about the left axis.
@@ -25,7 +27,7 @@ namespace momask::test {
 struct MotionScript {
     struct Walk { float start, end, speed = 120.0f, directionDegrees = 0.0f; bool steps = true; };
     struct Turn { float start, end, degrees; };
-    struct Raise { int side; float start, end, waveHertz = 0.0f; bool overhead = false; };
+    struct Raise { int side; float start, end, waveHertz = 0.0f, degrees = 150.0f; bool wristWave = false; };
     struct Crouch { float start, end; };
 
     float seconds = 4.0f;
