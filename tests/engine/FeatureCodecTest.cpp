@@ -4,8 +4,10 @@
 #include <cmath>
 
 #include "SyntheticMotion.h"
+#include "TestData.h"
 #include "engine/features/FeatureCodec.h"
 #include "engine/features/RoundTrip.h"
+#include "engine/motion/Bvh.h"
 #include "engine/motion/ForwardKinematics.h"
 #include "engine/motion/Rotation.h"
 #include "engine/util/Error.h"
@@ -41,6 +43,15 @@ motion::Motion circlingWalk(const test::SyntheticCharacter& c, int frames, float
         out.rootPosition(t) = position;
     }
     return out;
+}
+
+motion::Motion standingStill(const test::SyntheticCharacter& c, int frames, float fps) {
+    motion::Motion m(c.skeleton, frames, fps);
+    for (int t = 0; t < frames; ++t) {
+        for (int j = 0; j < m.jointCount(); ++j) m.localRotation(t, j) = c.standingPose[j];
+        m.rootPosition(t) = {0.0f, c.hipsHeight, 0.0f};
+    }
+    return m;
 }
 
 double contactRatio(const FeatureRows& rows, int foot) {
@@ -188,20 +199,18 @@ TEST(FeatureCodec, AngularVelocityHasTheReferenceSign) {
     const test::SyntheticCharacter c = test::bandaiLikeCharacter();
     const FeatureCodec codec(c.skeleton);
     // Turning towards +X (the character's left) is positive about +Y; dim 0 is then negative.
+    // (The walk's pelvis yaws +-5 degrees per stride, so single frames wobble; a second averages it.)
     const int frames = 120;
     const FeatureRows rows = codec.encode(circlingWalk(c, frames, 30.0f, 0.5f));
-    const float perFrame = kPi / frames;
-    for (int t = 30; t < 90; ++t) EXPECT_NEAR(rows.row(t)[0], -perFrame, 2e-3f) << t;
+    double sum = 0;
+    for (int t = 30; t < 90; ++t) sum += rows.row(t)[0];
+    EXPECT_NEAR(sum, -60 * kPi / frames, 0.02);
 }
 
 TEST(FeatureCodec, RotationsAreGlobalOrientationsInTheHeadingFrame) {
     const test::SyntheticCharacter c = test::bandaiLikeCharacter();
     const FeatureCodec codec(c.skeleton);
-    motion::Motion standing(c.skeleton, 20, 30.0f);
-    for (int t = 0; t < 20; ++t) {
-        for (int j = 0; j < standing.jointCount(); ++j) standing.localRotation(t, j) = c.standingPose[j];
-        standing.rootPosition(t) = {0.0f, c.hipsHeight, 0.0f};
-    }
+    const motion::Motion standing = standingStill(c, 20, 30.0f);
     const motion::GlobalPose pose = motion::forwardKinematics(standing, 0);
     const FeatureRows a = codec.encode(standing);
     const FeatureRows b = codec.encode(placed(standing, 0.9f, {3.0f, 0.0f, 4.0f}));
@@ -216,20 +225,53 @@ TEST(FeatureCodec, RotationsAreGlobalOrientationsInTheHeadingFrame) {
     for (int f = 0; f < 4; ++f) EXPECT_EQ(contactRatio(a, f), 1.0) << "foot " << f;
 }
 
-TEST(FeatureCodec, WalkingFeetAlternateContact) {
+TEST(FeatureCodec, ContactNeedsALowAndSlowFoot) {
     const test::SyntheticCharacter c = test::bandaiLikeCharacter();
     const FeatureCodec codec(c.skeleton);
+    const int leftThigh = c.limbs.upperLeg[0];
     for (float fps : {30.0f, 60.0f}) {
-        const FeatureRows rows = codec.encode(test::walkingMotion(c, static_cast<int>(4 * fps), fps));
-        for (int f = 0; f < 4; ++f) {
-            EXPECT_GT(contactRatio(rows, f), 0.1) << "foot " << f << " at " << fps << " fps";
-            EXPECT_LT(contactRatio(rows, f), 0.9) << "foot " << f << " at " << fps << " fps";
+        const int frames = static_cast<int>(fps);
+        // Stands still, except that the left thigh is raised 50 degrees in the middle third.
+        motion::Motion lifting = standingStill(c, frames, fps);
+        const glm::quat thigh = motion::forwardKinematics(lifting, 0).orientations[leftThigh];
+        for (int t = frames / 3; t < 2 * frames / 3; ++t)
+            lifting.localRotation(t, leftThigh) =
+                c.standingPose[leftThigh] * glm::inverse(thigh) * glm::angleAxis(0.87f, glm::vec3(1, 0, 0)) * thigh;
+        const FeatureRows rows = codec.encode(lifting);
+        const int held = frames / 2;
+        EXPECT_EQ(rows.row(held)[256], 0.0f) << "raised left ankle, " << fps << " fps";
+        EXPECT_EQ(rows.row(held)[257], 0.0f) << "raised left toe, " << fps << " fps";
+        EXPECT_EQ(rows.row(held)[258], 1.0f) << "planted right ankle, " << fps << " fps";
+        EXPECT_EQ(rows.row(held)[259], 1.0f) << "planted right toe, " << fps << " fps";
+        EXPECT_EQ(rows.row(2)[256], 1.0f) << "left ankle before the lift, " << fps << " fps";
+
+        // Gliding over the floor: the speed limit is in cm/s, whatever the frame rate.
+        const float limit = kContactSpeed * 30.0f;   // cm/s
+        for (float factor : {0.5f, 1.5f}) {
+            motion::Motion gliding = standingStill(c, frames, fps);
+            for (int t = 0; t < frames; ++t) gliding.rootPosition(t).z += factor * limit * t / fps;
+            EXPECT_EQ(contactRatio(codec.encode(gliding), 1), factor < 1.0f ? 1.0 : 0.0) << factor << " x limit, " << fps << " fps";
         }
-        // The two ankles are not both in the air for long: contact alternates.
-        int neither = 0;
-        for (int t = 0; t < rows.frames; ++t)
-            neither += rows.row(t)[256] + rows.row(t)[257] + rows.row(t)[258] + rows.row(t)[259] == 0.0f;
-        EXPECT_LT(neither, rows.frames / 3) << fps << " fps";
+    }
+}
+
+TEST(FeatureCodec, BandaiWalksHaveRealisticContactRatios) {
+    MOMASK_REQUIRE_MOCAP(mocap);
+    const auto data = mocap / "bandai-namco";
+    for (const char* clip : {"dataset-2/data/dataset-2_walk_normal_001.bvh", "dataset-2/data/dataset-2_walk_feminine_005.bvh",
+                             "dataset-2/data/dataset-2_walk_elderly_010.bvh", "dataset-1/data/dataset-1_walk_normal_001.bvh"}) {
+        const motion::Motion m = motion::readBvh(data / clip);
+        const FeatureCodec codec(m.skeleton());
+        const FeatureRows rows = codec.encode(m);
+        for (int side = 0; side < 2; ++side) {
+            double inContact = 0;
+            for (int t = 0; t < rows.frames; ++t)
+                inContact += std::max(rows.row(t)[256 + 2 * side], rows.row(t)[257 + 2 * side]);
+            const double ratio = inContact / rows.frames;
+            std::printf("%s %s foot in contact %.3f\n", clip, side == 0 ? "left" : "right", ratio);
+            EXPECT_GT(ratio, 0.5) << clip;
+            EXPECT_LT(ratio, 0.7) << clip;
+        }
     }
 }
 
