@@ -6,18 +6,22 @@
 namespace momask::data {
 
 // The caption of the left-right mirrored motion: swaps side words (left <-> right,
-// leftward(s) <-> rightward(s), lefthand(ed) <-> righthand(ed), counterclockwise/anticlockwise <->
-// clockwise) on whole words only ("bright", "leftover" are unchanged), keeping the case pattern of
-// each word (lower, Capitalised, UPPER) and all punctuation and spacing.
+// leftward(s) <-> rightward(s), leftmost <-> rightmost, lefthand(ed) <-> righthand(ed),
+// counterclockwise / counter-clockwise / anticlockwise / anti-clockwise <-> clockwise) on whole
+// words only ("bright", "leftover", "copyright" are unchanged; "left-hand" is two words), keeping
+// the case pattern of each word (lower, Capitalised, UPPER) and all punctuation and spacing.
+// "right" is always a side (captions do not use it for "correct").
 std::string mirrorCaption(const std::string& caption);
 
-// Words = maximal runs of letters, digits, apostrophes and inner hyphens ("slow-paced" is one word).
+// Words = maximal runs of letters, digits and apostrophes, joined by inner hyphens
+// ("slow-paced" is one word); what a reader would count.
 std::vector<std::string> words(const std::string& text);
 int wordCount(const std::string& text);
-// True when `word` occurs in `text` as a whole word, case-insensitively ("left" is not in "bright").
+// True when `word` occurs in `text` as a whole token, case-insensitively; hyphens separate tokens
+// here, so "left" is in "left-hand" but not in "bright".
 bool containsWord(const std::string& text, const std::string& word);
-// True when the word sequence `phrase` (e.g. "left hand") occurs in `text` on word boundaries,
-// case-insensitively, ignoring punctuation and spacing between its words.
+// True when the token sequence `phrase` (e.g. "left hand") occurs in `text`, case-insensitively,
+// ignoring punctuation and spacing between its tokens ("left-hand" contains "left hand").
 bool containsPhrase(const std::string& text, const std::string& phrase);
 
 // Upper-cases the first letter (if any).
