@@ -234,6 +234,15 @@ void analyseTrajectory(const Context& c, const BodyJoints& b, MotionFacts& f) {
     f.displacementAngleDegrees = std::atan2(glm::dot(d, left0), glm::dot(d, forward0)) * kDegrees;
     if (f.netDisplacementCm >= k.minDisplacementCm * c.scale)
         f.displacementDirection = directionFromAngle(f.displacementAngleDegrees);
+    auto relativeAngle = [&](const glm::vec3& v) {
+        return std::atan2(glm::dot(v, left0), glm::dot(v, forward0)) * kDegrees;
+    };
+    if (f.locomotes) {
+        const int first = static_cast<int>(std::lround(f.moving.start * c.fps));
+        const int last = std::min(static_cast<int>(std::lround(f.moving.end * c.fps)), first + c.framesFor(1.0f));
+        const glm::vec3 start = ground[last] - ground[first];
+        if (glm::length(start) >= 0.5f * k.minDisplacementCm * c.scale) f.startDirection = directionFromAngle(relativeAngle(start));
+    }
 }
 
 void analyseHeading(const Context& c, MotionFacts& f) {
@@ -305,16 +314,19 @@ HandFacts analyseHand(const Context& c, const BodyJoints& b, int side) {
 
 void analysePosture(const Context& c, const BodyJoints& b, float legLength, MotionFacts& f) {
     const MotionFactsConfig& k = c.config;
-    std::vector<float> ratio(c.frames);
-    float leanSum = 0.0f;
+    std::vector<float> ratio(c.frames), lean(c.frames);
     for (int t = 0; t < c.frames; ++t) {
         const glm::vec3 spine = c.tracks[b.neck][t] - c.tracks[b.hips][t];
-        leanSum += std::atan2(glm::dot(spine, c.forward[t]), spine.y) * kDegrees;
+        lean[t] = std::atan2(glm::dot(spine, c.forward[t]), spine.y) * kDegrees;
         const float hip = 0.5f * (c.tracks[b.upperLeg[0]][t].y + c.tracks[b.upperLeg[1]][t].y);
         const float ankle = std::min(c.tracks[b.foot[0]][t].y, c.tracks[b.foot[1]][t].y);
         ratio[t] = (hip - ankle) / legLength;
     }
-    f.meanForwardLeanDegrees = leanSum / c.frames;
+    f.meanForwardLeanDegrees = meanOf(lean, 0, c.frames);
+    lean = movingAverage(lean, c.framesFor(0.2f));
+    const auto peak = std::max_element(lean.begin(), lean.end());
+    f.peakForwardLeanDegrees = *peak;
+    f.peakLeanSeconds = seconds(static_cast<int>(peak - lean.begin()), c.fps);
     f.meanHipHeightRatio = meanOf(ratio, 0, c.frames);
     ratio = movingAverage(ratio, c.framesFor(0.2f));
     f.minHipHeightRatio = *std::min_element(ratio.begin(), ratio.end());

@@ -93,6 +93,9 @@ struct MotionFacts {
     float netDisplacementCm = 0.0f;      // |end - start|
     float displacementAngleDegrees = 0;  // relative to the initial facing: 0 forward, +90 left, -90 right, 180 back
     Direction displacementDirection = Direction::None;   // None when netDisplacementCm < minDisplacementCm
+    Direction startDirection = Direction::None;   // the track over the first second of moving, relative to the
+                                                  // initial facing; None without locomotion or when that part
+                                                  // is shorter than minDisplacementCm / 2
     float pathLengthCm = 0.0f;           // length of the smoothed track
     float meanSpeedCmPerSecond = 0.0f;   // path length / duration
     float peakSpeedCmPerSecond = 0.0f;   // max smoothed ground speed
@@ -114,6 +117,8 @@ struct MotionFacts {
 
     // Posture.
     float meanForwardLeanDegrees = 0.0f; // tilt of hips->neck from vertical toward the facing, + = forward
+    float peakForwardLeanDegrees = 0.0f; // the largest lean, after 0.2 s smoothing (a bow)
+    float peakLeanSeconds = 0.0f;        // when it happens
     float meanHipHeightRatio = 0.0f;     // (hip joints height above the lower ankle) / leg length; ~0.95 standing
     float minHipHeightRatio = 0.0f;      // the lowest value, after 0.2 s smoothing
     bool crouches = false;               // ratio below crouchRatio for at least minCrouchSeconds

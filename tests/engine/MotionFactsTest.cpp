@@ -252,8 +252,29 @@ TEST(MotionFacts, TorsoLeanIsSignedForward) {
     // The spine tilts at its base: hips->spine (15.7 cm) stays upright, spine->neck (25.4 cm) tilts 25 deg.
     const float expected = std::atan2(25.4f * std::sin(0.436f), 15.7f + 25.4f * std::cos(0.436f)) * 57.2958f;
     EXPECT_NEAR(factsOf(s).meanForwardLeanDegrees, expected, 1.0f);
+    EXPECT_NEAR(factsOf(s).peakForwardLeanDegrees, expected, 1.0f);
     s.leanDegrees = -15.0f;
     EXPECT_LT(factsOf(s).meanForwardLeanDegrees, -5.0f);
+}
+
+TEST(MotionFacts, BowIsAPeakOfTheLean) {
+    MotionScript s;
+    s.seconds = 3.0f;
+    s.bows = {{1.0f, 2.0f, 60.0f}};
+    const auto f = factsOf(s);
+    EXPECT_GT(f.peakForwardLeanDegrees, 35.0f);
+    EXPECT_NEAR(f.peakLeanSeconds, 1.5f, 0.25f);
+    EXPECT_LT(f.meanForwardLeanDegrees, 0.5f * f.peakForwardLeanDegrees);
+}
+
+TEST(MotionFacts, StartDirectionIsTheFirstSecondOfMoving) {
+    MotionScript s = walkThreeMetresThenTurnLeft();
+    EXPECT_EQ(factsOf(s).startDirection, Direction::Forward);
+    s.walks = {{0.5f, 2.5f, 100.0f, 90.0f, false}};   // sidestep left, no turn
+    s.turns.clear();
+    EXPECT_EQ(factsOf(s).startDirection, Direction::Left);
+    MotionScript still;
+    EXPECT_EQ(factsOf(still).startDirection, Direction::None);
 }
 
 TEST(MotionFacts, CmuNamesAndSyntheticFixturesWork) {

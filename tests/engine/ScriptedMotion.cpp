@@ -88,7 +88,9 @@ motion::Motion scriptedMotion(const SyntheticCharacter& character, const MotionS
                 add(r.wristWave ? limbs.hand[r.side] : limbs.lowerArm[r.side],
                     about(forwardAxis, outward * 30.0f * lift * std::sin(2.0f * kPi * r.waveHertz * (s - r.start))));
         }
-        add(limbs.spine, about(leftAxis, script.leanDegrees));
+        float lean = script.leanDegrees;
+        for (const auto& bow : script.bows) lean += bow.degrees * window(s, bow.start, bow.end, 0.3f);
+        add(limbs.spine, about(leftAxis, lean));
         add(limbs.hips, about(up, heading));
 
         for (int j = 0; j < J; ++j) {

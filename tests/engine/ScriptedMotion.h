@@ -17,7 +17,9 @@
 //          only the hand swings +-30 deg at the wrist (the wrist itself stays still).
 //   Crouch thighs forward 60 deg, shins vertical, hips lowered to keep the feet down: hip height
 //          over leg length about 0.76, ramping over 0.2 s inside [start, end].
-//   leanDegrees  the spine (and everything above it) tilts forward about the left axis.
+//   Bow    the spine (and everything above it) tilts forward by `degrees`, ramping over 0.3 s
+//          inside [start, end].
+//   leanDegrees  the spine tilts forward by this much for the whole motion.
 #include <vector>
 
 #include "SyntheticMotion.h"
@@ -29,6 +31,7 @@ struct MotionScript {
     struct Turn { float start, end, degrees; };
     struct Raise { int side; float start, end, waveHertz = 0.0f, degrees = 150.0f; bool wristWave = false; };
     struct Crouch { float start, end; };
+    struct Bow { float start, end, degrees; };
 
     float seconds = 4.0f;
     float fps = 30.0f;
@@ -38,6 +41,7 @@ struct MotionScript {
     std::vector<Turn> turns;
     std::vector<Raise> raises;
     std::vector<Crouch> crouches;
+    std::vector<Bow> bows;
 };
 
 motion::Motion scriptedMotion(const SyntheticCharacter& character, const MotionScript& script);
