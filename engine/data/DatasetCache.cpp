@@ -1,9 +1,15 @@
 #include "engine/data/DatasetCache.h"
 
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <memory>
 #include <unordered_map>
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "engine/data/FileIo.h"
 #include "engine/data/StableHash.h"
@@ -35,6 +41,7 @@ public:
     }
     void count(size_t n) { pod(static_cast<uint32_t>(n)); }
     std::string& bytes() { return bytes_; }
+    void reserve(size_t bytes) { bytes_.reserve(bytes); }
 
 private:
     std::string bytes_;
@@ -111,27 +118,57 @@ motion::Skeleton readSkeleton(Reader& in) {
     }
 }
 
-std::string readFile(const fs::path& file, size_t limit) {
+// The first `limit` bytes of `file` (fewer when the file is shorter).
+std::string readPrefix(const fs::path& file, size_t limit) {
     std::unique_ptr<FILE, int (*)(FILE*)> in(std::fopen(file.c_str(), "rb"), &std::fclose);
     if (!in) throw errorAt(file.string(), 0, "cannot open dataset cache");
-    std::string bytes;
-    if (limit == SIZE_MAX) {
-        std::error_code error;
-        const auto size = fs::file_size(file, error);
-        if (error) throw errorAt(file.string(), 0, "cannot read size: " + error.message());
-        limit = static_cast<size_t>(size);
-    }
-    bytes.resize(limit);
+    std::string bytes(limit, '\0');
     bytes.resize(std::fread(bytes.data(), 1, limit, in.get()));
     return bytes;
 }
 
-DatasetCacheHeader parseHeader(const std::string& bytes, const fs::path& file) {
-    if (bytes.size() < kHeaderBytes)
-        throw errorAt(file.string(), 0, "not a dataset cache: " + std::to_string(bytes.size()) + " bytes, the header alone has " +
+// The whole file, memory-mapped read-only (no copy; the pages come from the page cache).
+class MappedFile {
+public:
+    explicit MappedFile(const fs::path& file) {
+        const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+        if (fd < 0) throw errorAt(file.string(), 0, std::string("cannot open dataset cache: ") + std::strerror(errno));
+        struct stat info {};
+        if (::fstat(fd, &info) != 0) {
+            ::close(fd);
+            throw errorAt(file.string(), 0, std::string("cannot read dataset cache: ") + std::strerror(errno));
+        }
+        size_ = static_cast<size_t>(info.st_size);
+        if (size_ > 0) {
+            void* data = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+            if (data == MAP_FAILED) {
+                ::close(fd);
+                throw errorAt(file.string(), 0, std::string("cannot map dataset cache: ") + std::strerror(errno));
+            }
+            data_ = static_cast<const char*>(data);
+        }
+        ::close(fd);
+    }
+    ~MappedFile() {
+        if (data_) ::munmap(const_cast<char*>(data_), size_);
+    }
+    MappedFile(const MappedFile&) = delete;
+    MappedFile& operator=(const MappedFile&) = delete;
+
+    const char* data() const { return data_; }
+    size_t size() const { return size_; }
+
+private:
+    const char* data_ = nullptr;
+    size_t size_ = 0;
+};
+
+DatasetCacheHeader parseHeader(const char* bytes, size_t size, const fs::path& file) {
+    if (size < kHeaderBytes)
+        throw errorAt(file.string(), 0, "not a dataset cache: " + std::to_string(size) + " bytes, the header alone has " +
                                             std::to_string(kHeaderBytes));
-    if (std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0) throw errorAt(file.string(), 0, "not a dataset cache (bad magic)");
-    Reader in(bytes.data() + sizeof(kMagic), kHeaderBytes - sizeof(kMagic), file);
+    if (std::memcmp(bytes, kMagic, sizeof(kMagic)) != 0) throw errorAt(file.string(), 0, "not a dataset cache (bad magic)");
+    Reader in(bytes + sizeof(kMagic), kHeaderBytes - sizeof(kMagic), file);
     DatasetCacheHeader header;
     header.version = in.pod<uint32_t>("version");
     in.pod<uint32_t>("reserved");
@@ -145,6 +182,10 @@ DatasetCacheHeader parseHeader(const std::string& bytes, const fs::path& file) {
 
 void writeDatasetCache(const Dataset& dataset, uint64_t fingerprint, const fs::path& file) {
     Writer payload;
+    size_t estimate = 1024;
+    for (const Clip& clip : dataset.clips)
+        estimate += 1024 + static_cast<size_t>(clip.motion.frameCount()) * (3 + 4 * clip.motion.jointCount()) * sizeof(float);
+    payload.reserve(estimate);
     payload.count(static_cast<size_t>(dataset.takes));
 
     std::unordered_map<std::string, uint32_t> skeletonIndex;
@@ -209,11 +250,14 @@ void writeDatasetCache(const Dataset& dataset, uint64_t fingerprint, const fs::p
     writeFileAtomic(file, {header.bytes(), body});
 }
 
-DatasetCacheHeader readDatasetCacheHeader(const fs::path& file) { return parseHeader(readFile(file, kHeaderBytes), file); }
+DatasetCacheHeader readDatasetCacheHeader(const fs::path& file) {
+    const std::string bytes = readPrefix(file, kHeaderBytes);
+    return parseHeader(bytes.data(), bytes.size(), file);
+}
 
 Dataset readDatasetCache(const fs::path& file, DatasetCacheHeader* headerOut) {
-    const std::string bytes = readFile(file, SIZE_MAX);
-    const DatasetCacheHeader header = parseHeader(bytes, file);
+    const MappedFile bytes(file);
+    const DatasetCacheHeader header = parseHeader(bytes.data(), bytes.size(), file);
     if (headerOut) *headerOut = header;
     if (header.version != kDatasetCacheVersion)
         throw errorAt(file.string(), 0, "dataset cache version " + std::to_string(header.version) + ", this build reads version " +

@@ -3,19 +3,18 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
-#include <sstream>
 
 #include "engine/util/Error.h"
 
 namespace momask::data {
 
 std::string readTextFile(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
     if (!in) throw errorAt(path.string(), 0, "cannot open file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw errorAt(path.string(), 0, "read error");
-    return text.str();
+    std::string text(static_cast<size_t>(in.tellg()), '\0');
+    in.seekg(0);
+    if (!in.read(text.data(), static_cast<std::streamsize>(text.size()))) throw errorAt(path.string(), 0, "read error");
+    return text;
 }
 
 void writeFileAtomic(const std::filesystem::path& path, const std::vector<std::string_view>& parts) {

@@ -6,8 +6,8 @@
 //   mix64:        the splitmix64 finaliser: spreads every input bit over the whole word.
 //   unitInterval: the top 53 bits of a 64-bit value as a double in [0, 1).
 //   SplitMix64:   Vigna's splitmix64 generator; uniform() draws from [0, 1).
-//   checksum64:   a fast integrity check over large buffers (8 bytes per step, then FNV-1a over the
-//                 tail); for detecting corrupt files, not a cryptographic hash.
+//   checksum64:   a fast integrity check over large buffers (four multiply-xor lanes over 8-byte
+//                 words, then FNV-1a over the tail); for detecting corrupt files, not a cryptographic hash.
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
@@ -39,14 +39,20 @@ constexpr double unitInterval(uint64_t value) { return static_cast<double>(value
 
 inline uint64_t checksum64(const void* data, size_t size) {
     const auto* bytes = static_cast<const unsigned char*>(data);
-    uint64_t hash = kFnvOffsetBasis ^ size;
+    const auto word = [bytes](size_t at) {
+        uint64_t w = 0;
+        for (int b = 0; b < 8; ++b) w |= static_cast<uint64_t>(bytes[at + b]) << (8 * b);
+        return w;
+    };
+    // Four independent lanes, so that the multiplications overlap.
+    uint64_t lane[4] = {kFnvOffsetBasis ^ size, 0x9e3779b97f4a7c15ull, 0xbf58476d1ce4e5b9ull, 0x94d049bb133111ebull};
     size_t i = 0;
-    for (; i + 8 <= size; i += 8) {
-        uint64_t word = 0;
-        for (int b = 0; b < 8; ++b) word |= static_cast<uint64_t>(bytes[i + b]) << (8 * b);
-        hash = (hash ^ word) * 0x9e3779b97f4a7c15ull;
-        hash ^= hash >> 29;
-    }
+    for (; i + 32 <= size; i += 32)
+        for (int k = 0; k < 4; ++k) {
+            lane[k] = (lane[k] ^ word(i + 8 * k)) * 0x9e3779b97f4a7c15ull;
+            lane[k] ^= lane[k] >> 29;
+        }
+    uint64_t hash = mix64(lane[0]) ^ mix64(lane[1] + 1) ^ mix64(lane[2] + 2) ^ mix64(lane[3] + 3);
     return mix64(fnv1a64(bytes + i, size - i, hash));
 }
 
