@@ -1,6 +1,7 @@
 #include "engine/data/CaptionText.h"
 
 #include <cctype>
+#include <cstring>
 #include <map>
 
 namespace momask::data {
@@ -129,6 +130,32 @@ bool containsPhrase(const std::string& text, const std::string& phrase) {
         if (k == needle.size()) return true;
     }
     return false;
+}
+
+std::string presentTense(const std::string& verb) {
+    if (verb == "have") return "has";
+    if (verb == "be") return "is";
+    auto endsWith = [&](const char* tail) {
+        const std::string t(tail);
+        return verb.size() >= t.size() && verb.compare(verb.size() - t.size(), t.size(), t) == 0;
+    };
+    if (endsWith("s") || endsWith("sh") || endsWith("ch") || endsWith("x") || endsWith("z") || endsWith("o"))
+        return verb + "es";
+    if (verb.size() > 1 && verb.back() == 'y' && !std::strchr("aeiou", verb[verb.size() - 2]))
+        return verb.substr(0, verb.size() - 1) + "ies";
+    return verb + "s";
+}
+
+std::string presentParticiple(const std::string& verb) {
+    // One-syllable verbs ending consonant-vowel-consonant that double the last letter.
+    static const char* doubling[] = {"run", "jog", "stop", "step", "sidestep", "spin", "drop", "skip", "hop",
+                                     "trot", "strut", "bob", "nod", "tap", "get", "sit", "put", "set", "plod", "swat"};
+    for (const char* d : doubling)
+        if (verb == d) return verb + verb.back() + "ing";
+    if (verb.size() > 2 && verb.compare(verb.size() - 2, 2, "ie") == 0) return verb.substr(0, verb.size() - 2) + "ying";
+    if (verb.size() > 2 && verb.back() == 'e' && !std::strchr("eoy", verb[verb.size() - 2]))
+        return verb.substr(0, verb.size() - 1) + "ing";
+    return verb + "ing";
 }
 
 std::string capitalise(std::string text) {

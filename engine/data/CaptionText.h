@@ -24,6 +24,11 @@ bool containsWord(const std::string& text, const std::string& word);
 // ignoring punctuation and spacing between its tokens ("left-hand" contains "left hand").
 bool containsPhrase(const std::string& text, const std::string& phrase);
 
+// English verb forms from the base form: presentTense("walk") = "walks" ("goes", "carries",
+// "touches", "has"), presentParticiple("walk") = "walking" ("waving", "lying", "jogging").
+std::string presentTense(const std::string& verb);
+std::string presentParticiple(const std::string& verb);
+
 // Upper-cases the first letter (if any).
 std::string capitalise(std::string text);
 // Joins non-empty parts with `separator`.

@@ -195,7 +195,8 @@ struct Context {
     int framesFor(float secondsValue) const { return std::max(1, static_cast<int>(std::lround(secondsValue * fps))); }
 };
 
-void analyseTrajectory(const Context& c, const BodyJoints& b, MotionFacts& f) {
+// Fills the track facts; returns the smoothed ground speed [T].
+std::vector<float> analyseTrajectory(const Context& c, const BodyJoints& b, MotionFacts& f) {
     const MotionFactsConfig& k = c.config;
     Track ground(c.frames);
     for (int t = 0; t < c.frames; ++t) ground[t] = horizontal(c.tracks[b.hips][t]);
@@ -243,6 +244,7 @@ void analyseTrajectory(const Context& c, const BodyJoints& b, MotionFacts& f) {
         const glm::vec3 start = ground[last] - ground[first];
         if (glm::length(start) >= 0.5f * k.minDisplacementCm * c.scale) f.startDirection = directionFromAngle(relativeAngle(start));
     }
+    return speed;
 }
 
 void analyseHeading(const Context& c, MotionFacts& f) {
@@ -423,8 +425,13 @@ MotionFacts analyseMotion(const motion::Motion& motion, const MotionFactsConfig&
     MotionFacts f;
     f.durationSeconds = motion.durationSeconds();
     f.bodyScale = c.scale;
-    analyseTrajectory(c, b, f);
+    const std::vector<float> speed = analyseTrajectory(c, b, f);
     analyseHeading(c, f);
+    if (f.turn != Direction::None) {
+        const int first = static_cast<int>(std::lround(f.turning.start * c.fps));
+        const int last = static_cast<int>(std::lround(f.turning.end * c.fps));
+        f.turnsWhileMoving = meanOf(speed, first, last - first + 1) >= config.movingSpeedCmPerSecond * c.scale;
+    }
     f.leftHand = analyseHand(c, b, 0);
     f.rightHand = analyseHand(c, b, 1);
     analysePosture(c, b, legLength, f);

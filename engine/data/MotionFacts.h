@@ -112,6 +112,7 @@ struct MotionFacts {
     float headingChangeDegrees = 0.0f;   // unwrapped, last window minus first window; + = turned left
     Direction turn = Direction::None;    // Left, Right or None (|change| < minTurnDegrees)
     TimeSpan turning;                    // when the heading passes 10% and 90% of its change (zero without a turn)
+    bool turnsWhileMoving = false;       // mean ground speed over `turning` is a moving speed
 
     HandFacts leftHand, rightHand;
 

@@ -57,3 +57,18 @@ TEST(CaptionText, SmallHelpers) {
     EXPECT_EQ(numberWord(20), "twenty");
     EXPECT_EQ(numberWord(25), "25");
 }
+
+TEST(CaptionText, VerbForms) {
+    EXPECT_EQ(presentTense("walk"), "walks");
+    EXPECT_EQ(presentTense("touch"), "touches");
+    EXPECT_EQ(presentTense("go"), "goes");
+    EXPECT_EQ(presentTense("carry"), "carries");
+    EXPECT_EQ(presentTense("sway"), "sways");
+    EXPECT_EQ(presentTense("have"), "has");
+    EXPECT_EQ(presentParticiple("walk"), "walking");
+    EXPECT_EQ(presentParticiple("wave"), "waving");
+    EXPECT_EQ(presentParticiple("lie"), "lying");
+    EXPECT_EQ(presentParticiple("jog"), "jogging");
+    EXPECT_EQ(presentParticiple("see"), "seeing");
+    EXPECT_EQ(presentParticiple("shuffle"), "shuffling");
+}

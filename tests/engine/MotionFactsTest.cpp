@@ -79,6 +79,7 @@ TEST(MotionFacts, WalkThreeMetresForwardThenTurnNinetyDegreesLeft) {
     EXPECT_EQ(f.turn, Direction::Left);
     EXPECT_NEAR(f.turning.start, 2.6f, 0.2f);
     EXPECT_NEAR(f.turning.end, 3.4f, 0.2f);
+    EXPECT_TRUE(f.turnsWhileMoving);
     EXPECT_NEAR(f.cadenceStepsPerMinute, 120.0f, 10.0f);
     EXPECT_NEAR(f.stepCount, 9, 1);
     EXPECT_FALSE(f.leftHand.raised);
@@ -97,6 +98,7 @@ TEST(MotionFacts, TurnRightInPlace) {
     EXPECT_NEAR(f.headingChangeDegrees, -120.0f, 3.0f);
     EXPECT_NEAR(f.turning.start, 1.15f, 0.2f);
     EXPECT_NEAR(f.turning.end, 2.35f, 0.2f);
+    EXPECT_FALSE(f.turnsWhileMoving);
 }
 
 TEST(MotionFacts, TurnAcrossTheBackwardHeadingUnwraps) {
