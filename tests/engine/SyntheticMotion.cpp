@@ -38,8 +38,9 @@ glm::quat frame(glm::vec3 x, glm::vec3 y) {
     return glm::normalize(glm::quat_cast(glm::mat3(x, y, glm::cross(x, y))));
 }
 
-// The reflection of a world orientation across the YZ plane, as a proper rotation: M G M, M = diag(-1, 1, 1).
-glm::quat mirroredFrame(const glm::quat& g) { return glm::quat(g.w, g.x, -g.y, -g.z); }
+// The right-side partner of a left limb frame, by the Bandai Namco convention: the reflection across
+// the YZ plane as a proper rotation (M G M, M = diag(-1, 1, 1)), turned 180 degrees about the bone (local X).
+glm::quat rightLimbFrame(const glm::quat& g) { return glm::quat(g.w, g.x, -g.y, -g.z) * glm::quat(0, 1, 0, 0); }
 
 std::vector<glm::quat> localFromGlobal(const Skeleton& skeleton, const std::vector<glm::quat>& global) {
     std::vector<glm::quat> local(global.size());
@@ -140,9 +141,9 @@ SyntheticCharacter bandaiLikeCharacter() {
     const glm::quat foot = frame({0.0f, -0.4f, 0.917f}, {0.0f, 0.917f, 0.4f}), toes = frame(forward, up);
     const glm::quat shoulder(1, 0, 0, 0);
     std::vector<glm::quat> global = {hips, spine, spine, spine, spine, shoulder, arm, arm, arm};
-    for (int k = 5; k <= 8; ++k) global.push_back(mirroredFrame(global[k]));
+    for (int k = 5; k <= 8; ++k) global.push_back(rightLimbFrame(global[k]));
     for (const glm::quat& g : {leg, leg, foot, toes}) global.push_back(g);
-    for (int k = 13; k <= 16; ++k) global.push_back(mirroredFrame(global[k]));
+    for (int k = 13; k <= 16; ++k) global.push_back(rightLimbFrame(global[k]));
     c.standingPose = localFromGlobal(c.skeleton, global);
 
     c.limbs.hips = 0;
