@@ -243,13 +243,13 @@ private:
             turnVerbs = {{"turn", side}, {"make", "a " + side + " turn"}, {"turn", "to the " + side}};
             if (angle >= 75.0f && angle <= 105.0f) turnVerbs.push_back({"turn", "about ninety degrees to the " + side});
         } else if (angle < 160.0f) turnVerbs = {{"turn", "sharply to the " + side}, {"make", "a sharp " + side + " turn"}};
-        else if (angle < 220.0f) turnVerbs = {{"turn", "around to the " + side}, {"turn", "all the way around, " + spin}};
+        else if (angle < 220.0f) turnVerbs = {{"turn", "around to the " + side}, {"turn", spin + " all the way around"}};
         else if (angle < 320.0f)
-            turnVerbs = {{"turn", "about three quarters of the way around to the " + side}, {"turn", "most of the way around, " + spin}};
+            turnVerbs = {{"turn", "about three quarters of the way around to the " + side}, {"turn", spin + " most of the way around"}};
         else {
             const int turnsCount = static_cast<int>(std::lround(angle / 360.0f));
             const std::string times = turnsCount == 1 ? "a full circle" : numberWord(turnsCount) + " full circles";
-            turnVerbs = {{"spin", times + " to the " + side}, {"turn", times + ", " + spin}};
+            turnVerbs = {{"spin", times + " to the " + side}, {"spin", spin + " through " + times}};
         }
         const std::vector<std::string> whens = whenPhrases(f_.turning.start, f_.durationSeconds);
         const Pace pace = paceFor(movingSpeed());
@@ -488,7 +488,14 @@ private:
         const std::vector<std::string> thens = {"then", "after that", "next", "afterwards"};
         const std::vector<std::string> finals = events.size() >= 3 ? std::vector<std::string>{"finally", "lastly", "in the end"}
                                                                    : std::vector<std::string>{"then", "after that"};
-        auto connector = [&](size_t i) { return i + 1 == events.size() ? random.pick(finals) : random.pick(thens); };
+        std::string previous;   // no connector twice in a row
+        auto connector = [&](size_t i) {
+            const std::vector<std::string>& from = i + 1 == events.size() ? finals : thens;
+            std::string c = random.pick(from);
+            if (c == previous) c = from[(std::find(from.begin(), from.end(), c) - from.begin() + 1) % from.size()];
+            previous = c;
+            return c;
+        };
         std::string opener = capitalise(subject.indefinite);
         const int layout = layoutHint % 4;
         bool saidDuration = false;

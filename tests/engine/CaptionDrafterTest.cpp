@@ -1,12 +1,17 @@
 // Captions of scripted motions whose facts are known: the right words, never the wrong ones.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <set>
 
 #include "ScriptedMotion.h"
 #include "SyntheticMotion.h"
+#include "TestData.h"
 #include "engine/data/CaptionDrafter.h"
 #include "engine/data/CaptionText.h"
+#include "engine/data/MotionFacts.h"
+#include "engine/motion/Bvh.h"
 
 using namespace momask;
 using data::ClipLabels;
@@ -215,4 +220,43 @@ TEST(CaptionDrafter, MirroredMotionGetsTheMirroredCaption) {
     const auto leftTurn = captionsOf(walkThenTurn(90.0f), {"walk-turn-left", "normal"}, 5);
     const auto rightTurn = captionsOf(walkThenTurn(-90.0f), {"walk-turn-right", "normal"}, 5);
     for (int v = 0; v < kVariants; ++v) EXPECT_EQ(data::mirrorCaption(leftTurn[v]), rightTurn[v]);
+}
+
+TEST(CaptionDrafter, RealClipsNeverClaimWhatTheyDoNotMeasure) {
+    MOMASK_REQUIRE_MOCAP(mocap);
+    std::vector<std::filesystem::path> files;
+    for (const char* dataset : {"dataset-1", "dataset-2"})
+        for (const auto& entry : std::filesystem::directory_iterator(mocap / "bandai-namco" / dataset / "data"))
+            if (entry.path().extension() == ".bvh") files.push_back(entry.path());
+    std::sort(files.begin(), files.end());
+    int clips = 0;
+    for (size_t i = 0; i < files.size(); i += 40, ++clips) {
+        const std::string stem = files[i].stem().string();   // dataset-N_content_style_take
+        const size_t a = stem.find('_'), b = stem.find('_', a + 1), c = stem.find('_', b + 1);
+        const ClipLabels labels{stem.substr(a + 1, b - a - 1), stem.substr(b + 1, c - b - 1)};
+        const motion::Motion m = motion::readBvh(files[i]);
+        const data::MotionFacts f = data::analyseMotion(m);
+        const auto sideOf = [](data::Direction d) {
+            const std::string name = data::directionName(d);
+            return name.find("left") != std::string::npos ? 0 : name.find("right") != std::string::npos ? 1 : -1;
+        };
+        const bool side[2] = {f.leftHand.raised || f.turn == data::Direction::Left || sideOf(f.startDirection) == 0 ||
+                                  sideOf(f.displacementDirection) == 0,
+                              f.rightHand.raised || f.turn == data::Direction::Right || sideOf(f.startDirection) == 1 ||
+                                  sideOf(f.displacementDirection) == 1};
+        for (const std::string& text : data::draftCaptions(m, labels, 3, i)) {
+            SCOPED_TRACE(stem + ": " + text);
+            EXPECT_GE(data::wordCount(text), 30);
+            EXPECT_LE(data::wordCount(text), 60);
+            // Each word needs its fact: "claim implies fact".
+            EXPECT_TRUE(side[0] || !(data::containsWord(text, "left") || data::containsWord(text, "counterclockwise")));
+            EXPECT_TRUE(side[1] || !(data::containsWord(text, "right") || data::containsWord(text, "clockwise")));
+            EXPECT_TRUE(f.leftHand.raised || f.rightHand.raised || !data::containsWord(text, "raises"));
+            EXPECT_TRUE(f.leftHand.waves || f.rightHand.waves || !data::containsWord(text, "waves"));
+            for (const char* travel : {"walks", "runs", "jogs", "strolls", "sprints", "races"})
+                EXPECT_TRUE(f.locomotes || !data::containsWord(text, travel)) << travel;
+            EXPECT_TRUE(f.turn != data::Direction::None || !(data::containsWord(text, "turns") || data::containsWord(text, "spins")));
+        }
+    }
+    EXPECT_GE(clips, 70);
 }

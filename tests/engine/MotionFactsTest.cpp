@@ -1,11 +1,17 @@
 // Motion facts on scripted motions whose answers are known by construction.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <functional>
+#include <map>
 
 #include "ScriptedMotion.h"
 #include "SyntheticMotion.h"
+#include "TestData.h"
 #include "engine/data/MotionFacts.h"
+#include "engine/motion/Bvh.h"
 #include "engine/util/Error.h"
 
 using namespace momask;
@@ -334,5 +340,54 @@ TEST(MotionFacts, RejectsTooShortMotionsAndMissingJoints) {
         FAIL() << "expected an error";
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("left shoulder"), std::string::npos) << e.what();
+    }
+}
+
+TEST(MotionFacts, RealClipsMeasureWhatTheirLabelsSay) {
+    MOMASK_REQUIRE_MOCAP(mocap);
+    // Six takes per content of dataset-2, spread over the sorted file list (all styles).
+    std::map<std::string, std::vector<std::filesystem::path>> byContent;
+    for (const auto& entry : std::filesystem::directory_iterator(mocap / "bandai-namco" / "dataset-2" / "data")) {
+        const std::string stem = entry.path().stem().string();
+        if (entry.path().extension() != ".bvh") continue;
+        const size_t a = stem.find('_'), b = stem.find('_', a + 1);
+        byContent[stem.substr(a + 1, b - a - 1)].push_back(entry.path());
+    }
+    using Check = std::function<bool(const data::MotionFacts&)>;
+    const auto only = [](bool left, bool right) {
+        return [=](const data::MotionFacts& f) {
+            const auto waves = [](const data::HandFacts& h) { return h.raised && h.waves; };
+            return waves(f.leftHand) == left && waves(f.rightHand) == right && f.leftHand.raised == left &&
+                   f.rightHand.raised == right && !f.locomotes;
+        };
+    };
+    const auto raisesOnly = [](bool left, bool right) {
+        return [=](const data::MotionFacts& f) {
+            return f.leftHand.raised == left && f.rightHand.raised == right && !f.leftHand.waves && !f.rightHand.waves;
+        };
+    };
+    const std::map<std::string, Check> expected = {
+        {"walk", [](const data::MotionFacts& f) { return f.locomotes && f.startDirection == Direction::Forward && f.turn == Direction::None; }},
+        {"run", [](const data::MotionFacts& f) { return f.locomotes && f.meanSpeedCmPerSecond >= 150.0f && f.cadenceStepsPerMinute > 120.0f; }},
+        {"walk-turn-left", [](const data::MotionFacts& f) { return f.turn == Direction::Left && f.turnsWhileMoving; }},
+        {"walk-turn-right", [](const data::MotionFacts& f) { return f.turn == Direction::Right && f.turnsWhileMoving; }},
+        {"wave-left-hand", only(true, false)},
+        {"wave-right-hand", only(false, true)},
+        {"wave-both-hands", only(true, true)},
+        {"raise-up-left-hand", raisesOnly(true, false)},
+        {"raise-up-right-hand", raisesOnly(false, true)},
+        {"raise-up-both-hands", raisesOnly(true, true)},
+    };
+    ASSERT_EQ(byContent.size(), expected.size());
+    for (auto& [content, files] : byContent) {
+        std::sort(files.begin(), files.end());
+        int agree = 0;
+        std::string misses;
+        for (int i = 0; i < 6; ++i) {
+            const std::filesystem::path& file = files[i * files.size() / 6];
+            if (expected.at(content)(data::analyseMotion(motion::readBvh(file)))) ++agree;
+            else misses += " " + file.stem().string();
+        }
+        EXPECT_GE(agree, 5) << content << ":" << misses;
     }
 }
