@@ -207,6 +207,28 @@ TEST(FeatureCodec, AngularVelocityHasTheReferenceSign) {
     EXPECT_NEAR(sum, -60 * kPi / frames, 0.02);
 }
 
+TEST(FeatureCodec, FacingIsSmoothedWithSigmaFiveFramesTruncatedAtTwenty) {
+    const test::SyntheticCharacter c = test::bandaiLikeCharacter();
+    const FeatureCodec codec(c.skeleton);
+    // Stands facing +Z, then from frame 60 on faces +X: the smoothed forward vector is
+    // (p, 1 - p) with p the Gaussian weight of frames >= 60, so facing = atan2(p, 1 - p).
+    motion::Motion m = standingStill(c, 120, 30.0f);
+    for (int t = 60; t < 120; ++t) m.localRotation(t, 0) = motion::quatAboutY(kPi / 2) * m.localRotation(t, 0);
+    FeatureAnchor anchor;
+    const FeatureRows rows = codec.encode(m, &anchor);
+    std::vector<double> facing(120, 0.0);   // relative to frame 0, from the angular velocities
+    for (int t = 1; t < 120; ++t) facing[t] = facing[t - 1] - rows.row(t - 1)[0];
+    auto degrees = [&](int t) { return facing[t] * 180.0 / kPi; };
+    auto expected = [](int t) {   // continuous approximation of the discrete Gaussian, in degrees
+        const double p = 0.5 * std::erfc(-(t - 59.5) / (5.0 * std::sqrt(2.0)));
+        return std::atan2(p, 1.0 - p) * 180.0 / kPi;
+    };
+    for (int t : {52, 56, 58, 60, 62, 64, 68}) EXPECT_NEAR(degrees(t), expected(t), 1.0) << "frame " << t;
+    EXPECT_NEAR(degrees(39), 0.0, 1e-4) << "frame 60 is 21 frames away: outside the window";
+    EXPECT_GT(degrees(40), 0.0) << "frame 60 is 20 frames away: inside the window";
+    EXPECT_NEAR(degrees(80), 90.0, 1e-3);
+}
+
 TEST(FeatureCodec, RotationsAreGlobalOrientationsInTheHeadingFrame) {
     const test::SyntheticCharacter c = test::bandaiLikeCharacter();
     const FeatureCodec codec(c.skeleton);
