@@ -25,6 +25,19 @@ void appendVec3(std::string& out, const glm::vec3& v) {
     }
 }
 
+// Of the two Euler triples of a rotation, (a, b, c) and (a + 180, 180 - b, c + 180), each shifted by
+// whole turns, the one closest to `previous` (degrees).
+glm::vec3 closestEquivalent(const glm::vec3& angles, const glm::vec3& previous) {
+    auto unwrapped = [&](glm::vec3 v) {
+        for (int k = 0; k < 3; ++k) v[k] -= 360.0f * std::round((v[k] - previous[k]) / 360.0f);
+        return v;
+    };
+    const glm::vec3 first = unwrapped(angles);
+    const glm::vec3 second = unwrapped({angles[0] + 180.0f, 180.0f - angles[1], angles[2] + 180.0f});
+    auto distance = [&](const glm::vec3& v) { return std::abs(v[0] - previous[0]) + std::abs(v[1] - previous[1]) + std::abs(v[2] - previous[2]); };
+    return distance(second) < distance(first) ? second : first;
+}
+
 class BvhFormatter {
 public:
     explicit BvhFormatter(const Motion& motion) : motion_(motion), skeleton_(motion.skeleton()) {
@@ -80,7 +93,7 @@ private:
         out_ += "}\n";
     }
 
-    // Euler angles per frame, each unwrapped by whole turns to stay close to the previous frame's.
+    // Euler angles per frame, each chosen among the equivalent triples to stay close to the previous frame's.
     void writeRows() {
         std::vector<glm::vec3> previous(skeleton_.jointCount());
         out_.reserve(out_.size() + static_cast<size_t>(motion_.frameCount()) * (order_.size() * 3 + 3) * 12);
@@ -95,8 +108,7 @@ private:
             for (int k = 0; k < 3; ++k) put(root[k]);
             for (int j : order_) {
                 glm::vec3 angles = eulerDegreesFromQuat(skeleton_.joint(j).rotationOrder, motion_.localRotation(t, j));
-                if (t > 0)
-                    for (int k = 0; k < 3; ++k) angles[k] -= 360.0f * std::round((angles[k] - previous[j][k]) / 360.0f);
+                if (t > 0) angles = closestEquivalent(angles, previous[j]);
                 previous[j] = angles;
                 for (int k = 0; k < 3; ++k) put(angles[k]);
             }
