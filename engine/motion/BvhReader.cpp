@@ -382,11 +382,11 @@ Motion readBvh(const std::filesystem::path& path) {
     const std::string name = path.string();
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(name.c_str(), "rb"), &std::fclose);
     if (!file) throw errorAt(name, 0, "cannot open the file for reading");
-    std::string text;
-    std::array<char, 1 << 16> chunk;
-    size_t n;
-    while ((n = std::fread(chunk.data(), 1, chunk.size(), file.get())) > 0) text.append(chunk.data(), n);
-    if (std::ferror(file.get())) throw errorAt(name, 0, "read error");
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(path, ec);
+    std::string text(ec ? 0 : static_cast<size_t>(size), '\0');
+    const size_t got = std::fread(text.data(), 1, text.size(), file.get());
+    if (std::ferror(file.get()) || got != text.size()) throw errorAt(name, 0, "read error");
     return parseBvh(text, name);
 }
 
