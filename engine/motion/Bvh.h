@@ -19,12 +19,15 @@
 // Errors are momask::Error "FILE:LINE: what was expected": empty file, missing HIERARCHY/MOTION,
 // truncated hierarchy or End Site, bad channel count or name, non-numeric or non-finite values,
 // Frame Time <= 0, rows with too few/many values, fewer/more rows than `Frames:` declares. Memory
-// is never reserved from the declared frame count alone. Speed: ~500 frames x 22 joints in ~2 ms.
+// is never reserved from the declared frame count alone. Speed: 500 frames x 22 joints x 6 channels
+// in ~2 ms; all 3,076 Bandai Namco files (417k frames, 536 MB) in ~3 s of CPU time.
 //
 // Writer: our skeleton, 6 channels on the root (Xposition Yposition Zposition + rotations),
 // 3 rotation channels elsewhere, each joint in its Joint::rotationOrder, degrees with 6 decimals
 // (Euler angles unwrapped to be continuous across frames), tab-indented Blender-style layout.
-// Re-reading the output gives the same skeleton and motion (within float precision).
+// Joints are written depth-first (children in index order): re-reading the output gives the same
+// skeleton and motion (joint positions within 1e-3 cm) for any skeleton stored depth-first, which
+// every skeleton read from BVH is; others come back reordered depth-first.
 #include <filesystem>
 #include <string>
 

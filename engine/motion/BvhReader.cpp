@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <memory>
 #include <string_view>
@@ -119,6 +120,8 @@ private:
         const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
         if (t.text.empty() || r.ec == std::errc::invalid_argument || r.ptr != s.data() + s.size())
             throw errorAtToken(t, "a number (" + std::string(what()) + ")");
+        if (r.ec == std::errc::result_out_of_range && std::abs(std::strtod(std::string(s).c_str(), nullptr)) < 1.0)
+            return 0.0f;   // underflow (e.g. 1e-50): as good as zero
         if (r.ec == std::errc::result_out_of_range || !std::isfinite(v))
             throw errorAtToken(t, "a finite number (" + std::string(what()) + ")");
         return v;

@@ -147,6 +147,14 @@ TEST(BvhReader, FrameTimeGivesWholeFrameRatesWhenClose) {
     EXPECT_NEAR(fpsFor("0.015"), 66.6667f, 1e-3f);
 }
 
+TEST(BvhReader, NumberSpellings) {
+    // Leading '+', leading '.', trailing '.', exponents, and values too small for a float (read as 0).
+    const Motion m = motion::parseBvh(twoJointBvh("6 Xposition Yposition Zposition Zrotation Xrotation Yrotation",
+                                                  "+1.5 .25 2. 1E1 -0 1e-50", "3 Zrotation Xrotation Yrotation", "1.5e-05 0 0"));
+    EXPECT_EQ(m.rootPosition(0), glm::vec3(1.5f, 0.25f, 2.0f));
+    EXPECT_LT(rotationError(m.localRotation(0, 0), expectedRotation("ZXY", {10, 0, 0})), 1e-7f);
+}
+
 TEST(BvhReader, CrlfTabsAndTrailingSpacesReadLikePlainText) {
     const test::SyntheticCharacter c = test::cmuLikeCharacter();
     const Motion source = test::sinusoidMotion(c.skeleton, 20, 30.0f, 3);
