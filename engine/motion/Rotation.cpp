@@ -40,23 +40,26 @@ glm::quat quatFromEulerDegrees(const std::string& order, const glm::vec3& angles
 
 glm::vec3 eulerDegreesFromQuat(const std::string& order, const glm::quat& q) {
     checkOrder(order);
-    // R = R_a(t0) R_b(t1) R_c(t2) with axes i=a, j=b, k=c. Standard Tait-Bryan extraction:
-    // sign = +1 when (i, j, k) is a cyclic permutation of (0, 1, 2).
-    const glm::mat3 m = glm::mat3_cast(glm::normalize(q));
-    auto R = [&](int row, int col) { return static_cast<double>(m[col][row]); };
+    // R = R_a(t0) R_b(t1) R_c(t2) with axes i=a, j=b, k=c. Tait-Bryan extraction in double, with the
+    // middle angle from atan2 rather than asin: asin of a near-±1 float entry loses precision close
+    // to gimbal lock (the Bandai hips sit at X ≈ -90°). sign = +1 when (i, j, k) is cyclic.
+    const glm::dquat dq = glm::normalize(glm::dquat(q.w, q.x, q.y, q.z));
+    const glm::dmat3 m = glm::mat3_cast(dq);
+    auto R = [&](int row, int col) { return m[col][row]; };
     const int i = axisIndex(order[0]), j = axisIndex(order[1]), k = axisIndex(order[2]);
     const double sign = ((j - i + 3) % 3 == 1) ? 1.0 : -1.0;
-    double t0, t1, t2;
-    const double s1 = std::clamp(sign * R(i, k), -1.0, 1.0);
-    t1 = std::asin(s1);
-    if (std::abs(s1) < 0.9999999) {
+    const double cosMiddle = std::hypot(R(i, i), R(i, j));
+    const double t1 = std::atan2(sign * R(i, k), cosMiddle);
+    double t0, t2;
+    if (cosMiddle > 1e-9) {
         t0 = std::atan2(-sign * R(j, k), R(k, k));
         t2 = std::atan2(-sign * R(i, j), R(i, i));
     } else {  // gimbal lock: fold the whole remaining rotation into t0
         t2 = 0.0;
         t0 = std::atan2(sign * R(k, j), R(j, j));
     }
-    return glm::vec3(glm::degrees(t0), glm::degrees(t1), glm::degrees(t2));
+    return glm::vec3(static_cast<float>(glm::degrees(t0)), static_cast<float>(glm::degrees(t1)),
+                     static_cast<float>(glm::degrees(t2)));
 }
 
 Rotation6D rotation6DFromQuat(const glm::quat& q) {
