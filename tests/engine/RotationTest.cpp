@@ -55,10 +55,12 @@ TEST(Rotation, QuatBetweenAndHeading) {
 TEST(Rotation, EulerIsPreciseNearGimbalLock) {
     // The Bandai hips sit near X = -90 degrees in ZXY order: asin of a float matrix entry loses
     // about 1e-3 rad there; the double atan2 extraction keeps it near float precision.
-    for (float x : {-89.9f, -89.5f, -88.0f, 89.7f}) {
+    for (float x : {-89.99f, -89.9f, -89.5f, -88.0f, 89.7f, 89.95f}) {
         const glm::quat q = quatFromEulerDegrees("ZXY", {87.0f, x, 4.5f});
         const glm::quat back = quatFromEulerDegrees("ZXY", eulerDegreesFromQuat("ZXY", q));
-        const float angle = 2.0f * std::acos(std::min(1.0f, std::abs(glm::dot(q, back))));
-        EXPECT_LT(angle, 2e-5f) << "x = " << x;
+        float worst = 0.0f;   // radians, small-angle: how far a unit vector lands from where it should
+        for (const glm::vec3 v : {glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1)})
+            worst = std::max(worst, glm::length(q * v - back * v));
+        EXPECT_LT(worst, 1e-5f) << "x = " << x;
     }
 }
