@@ -1,11 +1,17 @@
-// momask bvh info FILE | momask bvh roundtrip IN.bvh OUT.bvh
+// momask bvh info FILE | momask bvh roundtrip IN.bvh OUT.bvh | momask bvh roundtrip FOLDER
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <string>
+#include <vector>
 
 #include "app/cli/Command.h"
+#include "app/cli/ProgressBar.h"
 #include "engine/features/FeatureCodec.h"
 #include "engine/features/RoundTrip.h"
 #include "engine/motion/Bvh.h"
+#include "engine/util/Error.h"
 
 namespace momask::cli {
 namespace {
@@ -27,6 +33,56 @@ void printInfo(const std::string& path) {
     }
 }
 
+void roundTripFile(const std::string& in, const std::string& out) {
+    const motion::Motion source = motion::readBvh(in);
+    const features::FeatureCodec codec(source.skeleton());
+    features::FeatureAnchor anchor;
+    const features::FeatureRows rows = codec.encode(source, &anchor);
+    motion::writeBvh(codec.decode(rows, source.fps(), &anchor), out);
+    const features::PositionError e = features::comparePositions(source, motion::readBvh(out));
+    std::printf("%s -> %d x %d feature rows -> %s\njoint-position error over %d frames x %d joints: max %.4f cm "
+                "(frame %d, joint %s), mean %.5f cm\n",
+                in.c_str(), rows.frames, rows.layout.dim(), out.c_str(), e.frames, e.joints, e.maxCm, e.worstFrame,
+                source.skeleton().joint(e.worstJoint).name.c_str(), e.meanCm);
+}
+
+// Every .bvh below `folder`, in path order; files that do not parse are listed, not fatal.
+void roundTripFolder(const std::string& folder) {
+    std::vector<std::filesystem::path> files;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(folder))
+        if (entry.is_regular_file() && entry.path().extension() == ".bvh") files.push_back(entry.path());
+    std::sort(files.begin(), files.end());
+    if (files.empty()) throw Error(folder + ": no .bvh files below this folder");
+    const auto start = std::chrono::steady_clock::now();
+    double worst = 0.0, weightedMean = 0.0;
+    long samples = 0, frames = 0;
+    std::string worstFile;
+    std::vector<std::string> failures;
+    ProgressBar bar("round trip");
+    for (size_t i = 0; i < files.size(); ++i) {
+        try {
+            const features::PositionError e = features::bvhRoundTrip(files[i]);
+            if (e.maxCm >= worst) {
+                worst = e.maxCm;
+                worstFile = files[i].string();
+            }
+            weightedMean += e.meanCm * e.frames * e.joints;
+            samples += static_cast<long>(e.frames) * e.joints;
+            frames += e.frames;
+        } catch (const Error& e) {
+            failures.push_back(e.what());
+        }
+        bar.update(static_cast<long>(i + 1), static_cast<long>(files.size()));
+    }
+    bar.finish();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("%zu files, %ld frames in %.1f s: joint-position error max %.5f cm (%s), mean %.2e cm\n",
+                files.size() - failures.size(), frames, seconds, worst, worstFile.c_str(),
+                samples ? weightedMean / samples : 0.0);
+    for (const std::string& f : failures) std::printf("  failed: %s\n", f.c_str());
+    if (!failures.empty()) throw Error(std::to_string(failures.size()) + " of " + std::to_string(files.size()) + " files failed");
+}
+
 }  // namespace
 
 void addBvhCommands(CLI::App& app) {
@@ -40,20 +96,18 @@ void addBvhCommands(CLI::App& app) {
 
     static std::string inPath, outPath;
     CLI::App* roundtrip = bvh->add_subcommand(
-        "roundtrip", "BVH -> feature rows -> BVH; writes OUT and prints the joint-position error in cm");
-    roundtrip->add_option("IN", inPath, "input BVH")->required()->check(CLI::ExistingFile);
-    roundtrip->add_option("OUT", outPath, "output BVH")->required();
+        "roundtrip",
+        "BVH -> feature rows -> BVH: writes OUT and prints the joint-position error in cm; with a folder as IN, "
+        "checks every .bvh below it and prints the worst and mean error");
+    roundtrip->add_option("IN", inPath, "input BVH, or a folder of them")->required()->check(CLI::ExistingPath);
+    roundtrip->add_option("OUT", outPath, "output BVH (when IN is a file)");
     roundtrip->callback([] {
-        const motion::Motion source = motion::readBvh(inPath);
-        const features::FeatureCodec codec(source.skeleton());
-        features::FeatureAnchor anchor;
-        const features::FeatureRows rows = codec.encode(source, &anchor);
-        motion::writeBvh(codec.decode(rows, source.fps(), &anchor), outPath);
-        const features::PositionError e = features::comparePositions(source, motion::readBvh(outPath));
-        std::printf("%s -> %d x %d feature rows -> %s\njoint-position error over %d frames x %d joints: max %.4f cm "
-                    "(frame %d, joint %s), mean %.5f cm\n",
-                    inPath.c_str(), rows.frames, rows.layout.dim(), outPath.c_str(), e.frames, e.joints, e.maxCm,
-                    e.worstFrame, source.skeleton().joint(e.worstJoint).name.c_str(), e.meanCm);
+        if (std::filesystem::is_directory(inPath)) {
+            roundTripFolder(inPath);
+            return;
+        }
+        if (outPath.empty()) throw Error("bvh roundtrip: OUT is required when IN is a file");
+        roundTripFile(inPath, outPath);
     });
 }
 
