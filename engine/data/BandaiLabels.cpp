@@ -2,7 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/data/FileIo.h"
+#include "engine/data/TextLines.h"
+#include "engine/util/AtomicFile.h"
 #include "engine/util/Error.h"
 
 namespace momask::data {
@@ -11,7 +12,7 @@ namespace {
 
 // Labels of one cfg file without the prefix; sets or checks `dataset` (the prefix).
 std::vector<std::string> readLabelFile(const std::filesystem::path& file, std::string& dataset) {
-    std::vector<std::string> lines = splitLines(readTextFile(file));
+    std::vector<std::string> lines = splitLines(readFileBytes(file));
     while (!lines.empty() && trim(lines.back()).empty()) lines.pop_back();
     if (lines.empty()) throw errorAt(file.string(), 0, "no labels (expected lines \"dataset-N_<label>\")");
     std::vector<std::string> labels;
@@ -67,7 +68,7 @@ BandaiLabels BandaiLabels::load(const std::filesystem::path& cfgDir) {
 }
 
 ClipLabels BandaiLabels::read(const std::filesystem::path& jsonFile) const {
-    return parse(readTextFile(jsonFile), jsonFile);
+    return parse(readFileBytes(jsonFile), jsonFile);
 }
 
 ClipLabels BandaiLabels::parse(const std::string& text, const std::filesystem::path& jsonFile) const {

@@ -14,7 +14,7 @@
 #include "engine/data/CaptionDrafter.h"
 #include "engine/data/ClipMirror.h"
 #include "engine/data/DatasetCache.h"
-#include "engine/data/FileIo.h"
+#include "engine/util/AtomicFile.h"
 #include "engine/data/PlainLayout.h"
 #include "engine/data/StableHash.h"
 #include "engine/motion/Bvh.h"
@@ -214,7 +214,7 @@ LoadedDataset DatasetBuilder::build(const DatasetScan& scan, const Progress& pro
         summary["cache_version"] = kDatasetCacheVersion;
         summary["fingerprint"] = print;
         const std::string text = summary.dump(2) + "\n";
-        writeFileAtomic(summaryFile(), {text});
+        writeFileAtomically(summaryFile(), text);
     }
     return out;
 }

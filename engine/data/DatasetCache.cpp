@@ -1,9 +1,12 @@
 #include "engine/data/DatasetCache.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <memory>
+#include <thread>
 #include <unordered_map>
 
 #include <fcntl.h>
@@ -11,7 +14,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "engine/data/FileIo.h"
+#include "engine/util/AtomicFile.h"
 #include "engine/data/StableHash.h"
 #include "engine/util/Error.h"
 
@@ -40,6 +43,11 @@ public:
         bytes_.append(text);
     }
     void count(size_t n) { pod(static_cast<uint32_t>(n)); }
+    size_t size() const { return bytes_.size(); }
+    template <typename T>
+    void patch(size_t at, const T& value) {
+        std::memcpy(bytes_.data() + at, &value, sizeof(T));
+    }
     std::string& bytes() { return bytes_; }
     void reserve(size_t bytes) { bytes_.reserve(bytes); }
 
@@ -49,7 +57,9 @@ private:
 
 class Reader {
 public:
-    Reader(const char* data, size_t size, const fs::path& file) : data_(data), size_(size), file_(file) {}
+    // `base`: where `data` lies in the payload, for error messages.
+    Reader(const char* data, size_t size, const fs::path& file, size_t base = 0)
+        : data_(data), size_(size), base_(base), file_(file) {}
 
     template <typename T>
     T pod(const char* what) {
@@ -61,7 +71,7 @@ public:
         if (bytes > size_ - position_)
             throw errorAt(file_.string(), 0,
                           "corrupt cache: " + std::string(what) + " needs " + std::to_string(bytes) + " bytes at payload byte " +
-                              std::to_string(position_) + " but only " + std::to_string(size_ - position_) + " remain");
+                              std::to_string(base_ + position_) + " but only " + std::to_string(size_ - position_) + " remain");
         const char* at = data_ + position_;
         position_ += bytes;
         return at;
@@ -71,14 +81,15 @@ public:
         return std::string(take(length, what), length);
     }
     bool atEnd() const { return position_ == size_; }
-    size_t position() const { return position_; }
+    size_t offset() const { return base_ + position_; }   // in the payload
     Error error(const std::string& message) const {
-        return errorAt(file_.string(), 0, "corrupt cache at payload byte " + std::to_string(position_) + ": " + message);
+        return errorAt(file_.string(), 0, "corrupt cache at payload byte " + std::to_string(base_ + position_) + ": " + message);
     }
 
 private:
     const char* data_;
     size_t size_;
+    size_t base_;
     size_t position_ = 0;
     const fs::path& file_;
 };
@@ -178,6 +189,80 @@ DatasetCacheHeader parseHeader(const char* bytes, size_t size, const fs::path& f
     return header;
 }
 
+void writeClip(Writer& out, const Clip& clip, uint32_t skeleton) {
+    out.str(clip.id);
+    out.str(clip.source);
+    out.str(clip.dataset);
+    out.str(clip.scenario);
+    out.pod(static_cast<uint8_t>(clip.mirrored));
+    out.pod(static_cast<uint8_t>(clip.split));
+    out.pod(static_cast<uint8_t>(clip.labels.has_value()));
+    if (clip.labels) {
+        out.str(clip.labels->content);
+        out.str(clip.labels->style);
+    }
+    out.pod(static_cast<int32_t>(clip.firstFrame));
+    out.pod(static_cast<int32_t>(clip.endFrame));
+    out.count(clip.captions.size());
+    for (const Caption& caption : clip.captions) {
+        out.pod(static_cast<uint8_t>(caption.human));
+        out.str(caption.text);
+    }
+    const motion::Motion& m = clip.motion;
+    out.pod(skeleton);
+    out.count(static_cast<size_t>(m.frameCount()));
+    out.pod(m.fps());
+    for (int t = 0; t < m.frameCount(); ++t) out.floats(&m.rootPosition(t).x, 3);
+    for (int t = 0; t < m.frameCount(); ++t)
+        for (int j = 0; j < m.jointCount(); ++j) {
+            const glm::quat& q = m.localRotation(t, j);
+            const float wxyz[4] = {q.w, q.x, q.y, q.z};
+            out.floats(wxyz, 4);
+        }
+}
+
+Clip readClip(Reader& in, const std::vector<motion::Skeleton>& skeletons) {
+    Clip clip;
+    clip.id = in.str("clip id");
+    clip.source = in.str("clip source");
+    clip.dataset = in.str("clip dataset");
+    clip.scenario = in.str("clip scenario");
+    clip.mirrored = in.pod<uint8_t>("mirrored flag") != 0;
+    const uint8_t split = in.pod<uint8_t>("split");
+    if (split >= kSplitCount) throw in.error("split " + std::to_string(split) + " of clip " + clip.id);
+    clip.split = static_cast<Split>(split);
+    if (in.pod<uint8_t>("labels flag") != 0) {
+        ClipLabels labels;
+        labels.content = in.str("content label");
+        labels.style = in.str("style label");
+        clip.labels = std::move(labels);
+    }
+    clip.firstFrame = in.pod<int32_t>("first frame");
+    clip.endFrame = in.pod<int32_t>("end frame");
+    clip.captions.resize(in.pod<uint32_t>("caption count"));
+    for (Caption& caption : clip.captions) {
+        caption.human = in.pod<uint8_t>("caption flag") != 0;
+        caption.text = in.str("caption");
+    }
+    const uint32_t skeleton = in.pod<uint32_t>("skeleton index");
+    if (skeleton >= skeletons.size()) throw in.error("skeleton index " + std::to_string(skeleton) + " of clip " + clip.id);
+    const uint32_t frames = in.pod<uint32_t>("frame count");
+    const float fps = in.pod<float>("fps");
+    if (!(fps > 0.0f)) throw in.error("frame rate of clip " + clip.id);
+    const int joints = skeletons[skeleton].jointCount();
+    const char* root = in.take(uint64_t{frames} * 3 * sizeof(float), "root positions");
+    const char* rotations = in.take(uint64_t{frames} * joints * 4 * sizeof(float), "rotations");
+    clip.motion = motion::Motion(skeletons[skeleton], static_cast<int>(frames), fps);
+    for (uint32_t t = 0; t < frames; ++t) std::memcpy(&clip.motion.rootPosition(t).x, root + t * 12, 12);
+    for (uint32_t t = 0; t < frames; ++t)
+        for (int j = 0; j < joints; ++j) {
+            float wxyz[4];
+            std::memcpy(wxyz, rotations + (static_cast<size_t>(t) * joints + j) * 16, 16);
+            clip.motion.localRotation(t, j) = glm::quat(wxyz[0], wxyz[1], wxyz[2], wxyz[3]);
+        }
+    return clip;
+}
+
 }  // namespace
 
 void writeDatasetCache(const Dataset& dataset, uint64_t fingerprint, const fs::path& file) {
@@ -201,38 +286,13 @@ void writeDatasetCache(const Dataset& dataset, uint64_t fingerprint, const fs::p
     for (const std::string* bytes : skeletons) payload.bytes() += *bytes;
 
     payload.count(dataset.clips.size());
+    const size_t table = payload.size();   // clip offsets, patched below
+    for (size_t c = 0; c <= dataset.clips.size(); ++c) payload.pod(uint64_t{0});
     for (size_t c = 0; c < dataset.clips.size(); ++c) {
-        const Clip& clip = dataset.clips[c];
-        payload.str(clip.id);
-        payload.str(clip.source);
-        payload.str(clip.dataset);
-        payload.str(clip.scenario);
-        payload.pod(static_cast<uint8_t>(clip.mirrored));
-        payload.pod(static_cast<uint8_t>(clip.split));
-        payload.pod(static_cast<uint8_t>(clip.labels.has_value()));
-        if (clip.labels) {
-            payload.str(clip.labels->content);
-            payload.str(clip.labels->style);
-        }
-        payload.pod(static_cast<int32_t>(clip.firstFrame));
-        payload.pod(static_cast<int32_t>(clip.endFrame));
-        payload.count(clip.captions.size());
-        for (const Caption& caption : clip.captions) {
-            payload.pod(static_cast<uint8_t>(caption.human));
-            payload.str(caption.text);
-        }
-        const motion::Motion& m = clip.motion;
-        payload.pod(clipSkeleton[c]);
-        payload.count(static_cast<size_t>(m.frameCount()));
-        payload.pod(m.fps());
-        for (int t = 0; t < m.frameCount(); ++t) payload.floats(&m.rootPosition(t).x, 3);
-        for (int t = 0; t < m.frameCount(); ++t)
-            for (int j = 0; j < m.jointCount(); ++j) {
-                const glm::quat& q = m.localRotation(t, j);
-                const float wxyz[4] = {q.w, q.x, q.y, q.z};
-                payload.floats(wxyz, 4);
-            }
+        payload.patch(table + 8 * c, static_cast<uint64_t>(payload.size()));
+        writeClip(payload, dataset.clips[c], clipSkeleton[c]);
     }
+    payload.patch(table + 8 * dataset.clips.size(), static_cast<uint64_t>(payload.size()));
     payload.count(dataset.skipped.size());
     for (const SkippedFile& skipped : dataset.skipped) {
         payload.str(skipped.path);
@@ -247,7 +307,7 @@ void writeDatasetCache(const Dataset& dataset, uint64_t fingerprint, const fs::p
     header.pod(fingerprint);
     header.pod(static_cast<uint64_t>(body.size()));
     header.pod(checksum64(body.data(), body.size()));
-    writeFileAtomic(file, {header.bytes(), body});
+    writeFileAtomically(file, {header.bytes(), body});
 }
 
 DatasetCacheHeader readDatasetCacheHeader(const fs::path& file) {
@@ -275,46 +335,42 @@ Dataset readDatasetCache(const fs::path& file, DatasetCacheHeader* headerOut) {
     std::vector<motion::Skeleton> skeletons(in.pod<uint32_t>("skeleton count"));
     for (motion::Skeleton& skeleton : skeletons) skeleton = readSkeleton(in);
 
+    // Clip records, parsed on two threads: each takes a contiguous half (by bytes) of the table.
     dataset.clips.resize(in.pod<uint32_t>("clip count"));
-    for (Clip& clip : dataset.clips) {
-        clip.id = in.str("clip id");
-        clip.source = in.str("clip source");
-        clip.dataset = in.str("clip dataset");
-        clip.scenario = in.str("clip scenario");
-        clip.mirrored = in.pod<uint8_t>("mirrored flag") != 0;
-        const uint8_t split = in.pod<uint8_t>("split");
-        if (split >= kSplitCount) throw in.error("split " + std::to_string(split) + " of clip " + clip.id);
-        clip.split = static_cast<Split>(split);
-        if (in.pod<uint8_t>("labels flag") != 0) {
-            ClipLabels labels;
-            labels.content = in.str("content label");
-            labels.style = in.str("style label");
-            clip.labels = std::move(labels);
+    const size_t clips = dataset.clips.size();
+    std::vector<uint64_t> offsets(clips + 1);
+    std::memcpy(offsets.data(), in.take(8 * offsets.size(), "clip offsets"), 8 * offsets.size());
+    for (size_t c = 0; c < clips; ++c)
+        if (offsets[c] > offsets[c + 1] || offsets[c + 1] > header.payloadBytes)
+            throw in.error("clip offset table is not increasing at entry " + std::to_string(c));
+    if (offsets[0] != in.offset()) throw in.error("first clip offset " + std::to_string(offsets[0]));
+    const auto parseRange = [&](size_t first, size_t end) {
+        for (size_t c = first; c < end; ++c) {
+            Reader record(body + offsets[c], offsets[c + 1] - offsets[c], file, offsets[c]);
+            dataset.clips[c] = readClip(record, skeletons);
+            if (!record.atEnd()) throw record.error("clip " + dataset.clips[c].id + " is longer than its record");
         }
-        clip.firstFrame = in.pod<int32_t>("first frame");
-        clip.endFrame = in.pod<int32_t>("end frame");
-        clip.captions.resize(in.pod<uint32_t>("caption count"));
-        for (Caption& caption : clip.captions) {
-            caption.human = in.pod<uint8_t>("caption flag") != 0;
-            caption.text = in.str("caption");
+    };
+    const size_t middle = static_cast<size_t>(
+        std::lower_bound(offsets.begin(), offsets.end() - 1, (offsets.front() + offsets.back()) / 2) - offsets.begin());
+    std::exception_ptr failure;
+    std::thread helper([&] {
+        try {
+            parseRange(middle, clips);
+        } catch (...) {
+            failure = std::current_exception();
         }
-        const uint32_t skeleton = in.pod<uint32_t>("skeleton index");
-        if (skeleton >= skeletons.size()) throw in.error("skeleton index " + std::to_string(skeleton) + " of clip " + clip.id);
-        const uint32_t frames = in.pod<uint32_t>("frame count");
-        const float fps = in.pod<float>("fps");
-        if (!(fps > 0.0f)) throw in.error("frame rate of clip " + clip.id);
-        const int joints = skeletons[skeleton].jointCount();
-        const char* root = in.take(uint64_t{frames} * 3 * sizeof(float), "root positions");
-        const char* rotations = in.take(uint64_t{frames} * joints * 4 * sizeof(float), "rotations");
-        clip.motion = motion::Motion(skeletons[skeleton], static_cast<int>(frames), fps);
-        for (uint32_t t = 0; t < frames; ++t) std::memcpy(&clip.motion.rootPosition(t).x, root + t * 12, 12);
-        for (uint32_t t = 0; t < frames; ++t)
-            for (int j = 0; j < joints; ++j) {
-                float wxyz[4];
-                std::memcpy(wxyz, rotations + (static_cast<size_t>(t) * joints + j) * 16, 16);
-                clip.motion.localRotation(t, j) = glm::quat(wxyz[0], wxyz[1], wxyz[2], wxyz[3]);
-            }
+    });
+    try {
+        parseRange(0, middle);
+    } catch (...) {
+        helper.join();
+        throw;
     }
+    helper.join();
+    if (failure) std::rethrow_exception(failure);
+    in.take(offsets.back() - in.offset(), "clip records");
+
     dataset.skipped.resize(in.pod<uint32_t>("skipped count"));
     for (SkippedFile& skipped : dataset.skipped) {
         skipped.path = in.str("skipped path");

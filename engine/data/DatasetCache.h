@@ -13,7 +13,8 @@
 //     u32 takes
 //     u32 skeleton count, each: u32 joints, then per joint: str name, i32 parent, f32[3] offset,
 //         u8 has end site, f32[3] end site, str rotation order
-//     u32 clip count, each: str id, str source, str dataset, str scenario, u8 mirrored, u8 split,
+//     u32 clip count C, u64[C + 1] payload offsets of the clip records (the last: their end),
+//     C clip records, each: str id, str source, str dataset, str scenario, u8 mirrored, u8 split,
 //         u8 has labels [, str content, str style], i32 first frame, i32 end frame,
 //         u32 captions, each: u8 human, str text,
 //         u32 skeleton index, u32 frames T, f32 fps, f32[T][3] root positions,
@@ -22,6 +23,8 @@
 //   str = u32 byte length + UTF-8 bytes.
 // Writes are atomic (PATH.tmp, then rename). A truncated or corrupt file, a wrong magic or a
 // version this build does not read gives momask::Error naming the file and what is wrong.
+// Reading maps the file and parses the clip records on two threads (the offset table makes each
+// record independent); the result does not depend on the threads.
 #include <cstdint>
 #include <filesystem>
 
@@ -29,7 +32,7 @@
 
 namespace momask::data {
 
-constexpr uint32_t kDatasetCacheVersion = 1;
+constexpr uint32_t kDatasetCacheVersion = 2;
 
 struct DatasetCacheHeader {
     uint32_t version = 0;

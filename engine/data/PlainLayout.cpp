@@ -2,21 +2,22 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/data/FileIo.h"
+#include "engine/data/TextLines.h"
+#include "engine/util/AtomicFile.h"
 #include "engine/util/Error.h"
 
 namespace momask::data {
 
 std::vector<std::string> readCaptionFile(const std::filesystem::path& file) {
     std::vector<std::string> captions;
-    for (const std::string& line : splitLines(readTextFile(file))) {
+    for (const std::string& line : splitLines(readFileBytes(file))) {
         std::string caption = trim(line);
         if (!caption.empty()) captions.push_back(std::move(caption));
     }
     return captions;
 }
 
-ClipLabels readPlainLabels(const std::filesystem::path& file) { return parsePlainLabels(readTextFile(file), file); }
+ClipLabels readPlainLabels(const std::filesystem::path& file) { return parsePlainLabels(readFileBytes(file), file); }
 
 ClipLabels parsePlainLabels(const std::string& text, const std::filesystem::path& file) {
     nlohmann::json json;

@@ -9,10 +9,11 @@
 #include "DatasetTestFixtures.h"
 #include "SyntheticMotion.h"
 #include "TestData.h"
+#include "engine/data/BandaiLabels.h"
 #include "engine/data/CaptionText.h"
 #include "engine/data/DatasetBuilder.h"
 #include "engine/data/DatasetCache.h"
-#include "engine/data/FileIo.h"
+#include "engine/util/AtomicFile.h"
 #include "engine/util/Error.h"
 
 namespace momask::data {
@@ -217,14 +218,14 @@ TEST(DatasetBuilder, TakesOnAnotherSkeletonAreSkipped) {
 
 TEST(DatasetBuilder, CacheIsReusedAndRebuiltWhenStaleOrCorrupt) {
     const fs::path root = writeMixedRoot();
-    const fs::path cache = test::scratchDir() / "cache";
+    const fs::path cache = root.parent_path() / "cache";   // scratchDir() again would empty the folder
     const DatasetBuilder builder(optionsFor(root, cache));
 
     const LoadedDataset first = builder.load();
     EXPECT_EQ(first.origin, DatasetOrigin::Built);
     EXPECT_EQ(first.note, "no cache yet");
     ASSERT_TRUE(fs::exists(builder.cacheFile()));
-    const nlohmann::json summary = nlohmann::json::parse(readTextFile(builder.summaryFile()));
+    const nlohmann::json summary = nlohmann::json::parse(readFileBytes(builder.summaryFile()));
     EXPECT_EQ(summary.at("clips").get<int>(), first.summary.clips);
     EXPECT_EQ(summary.at("splits").at("train").at("clips").get<int>(), first.summary.splits[0].clips);
     EXPECT_EQ(summary.at("skipped").size(), 3u);
@@ -252,10 +253,11 @@ TEST(DatasetBuilder, CacheIsReusedAndRebuiltWhenStaleOrCorrupt) {
     DatasetBuildOptions reseeded = builder.options();
     reseeded.seed = 2;
     EXPECT_EQ(DatasetBuilder(reseeded).load().origin, DatasetOrigin::Built);
+    EXPECT_EQ(builder.load().origin, DatasetOrigin::Built);   // the cache now holds the seed-2 build
 
     // A truncated cache is rebuilt with a note that says why.
-    const std::string bytes = readTextFile(builder.cacheFile());
-    writeFileAtomic(builder.cacheFile(), {std::string_view(bytes).substr(0, bytes.size() / 2)});
+    const std::string bytes = readFileBytes(builder.cacheFile());
+    writeFileAtomically(builder.cacheFile(), std::string_view(bytes).substr(0, bytes.size() / 2));
     const LoadedDataset repaired = builder.load();
     EXPECT_EQ(repaired.origin, DatasetOrigin::Built);
     EXPECT_NE(repaired.note.find("unreadable cache rebuilt"), std::string::npos) << repaired.note;
@@ -277,9 +279,12 @@ TEST(DatasetBuilder, BandaiDataset1) {
     std::cout << "[ timing   ] dataset-1: built in " << buildSeconds << " s, loaded from cache in " << loadSeconds << " s\n"
               << toJson(built.summary).dump(2) << "\n";
 
+    // 17 contents are listed; the only take of dance-long is missing from the data (its json is
+    // there), so the clips cover 16 of them.
+    EXPECT_EQ(BandaiLabels::load(root / "cfg").contents().size(), 17u);
     const DatasetSummary& s = built.summary;
     EXPECT_EQ(s.takes, 174);
-    EXPECT_EQ(s.contents, 17);
+    EXPECT_EQ(s.contents, 16);
     EXPECT_EQ(s.mirrored, s.originals);
     EXPECT_GE(s.originals, 174);
     EXPECT_GT(s.segmentedTakes, 0);
@@ -294,7 +299,8 @@ TEST(DatasetBuilder, BandaiDataset1) {
             EXPECT_LE(clip.motion.durationSeconds(), 12.0f) << clip.id;
         }
     }
-    EXPECT_EQ(trainContents.size(), 17u);
+    EXPECT_EQ(trainContents.size(), 16u);
+    EXPECT_FALSE(trainContents.count("dance-long"));
     EXPECT_GT(s.splits[static_cast<int>(Split::Test)].clips, 0);
     EXPECT_EQ(loaded.origin, DatasetOrigin::Cache);
     test::expectSameDataset(built.dataset, loaded.dataset);

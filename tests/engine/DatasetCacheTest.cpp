@@ -7,7 +7,7 @@
 #include "DatasetTestFixtures.h"
 #include "TestData.h"
 #include "engine/data/DatasetCache.h"
-#include "engine/data/FileIo.h"
+#include "engine/util/AtomicFile.h"
 #include "engine/util/Error.h"
 
 namespace momask::data {
@@ -41,7 +41,7 @@ Dataset syntheticDataset(int clips, int frames) {
     return dataset;
 }
 
-std::string bytesOf(const fs::path& file) { return readTextFile(file); }
+std::string bytesOf(const fs::path& file) { return readFileBytes(file); }
 
 std::string errorReading(const fs::path& file) {
     try {
@@ -77,7 +77,7 @@ TEST(DatasetCache, TruncatedCorruptAndForeignFilesGiveClearErrors) {
     const std::string bytes = bytesOf(file);
 
     const auto variant = [&](const std::string& name, const std::string& content) {
-        writeFileAtomic(dir / name, {content});
+        writeFileAtomically(dir / name, content);
         return errorReading(dir / name);
     };
     std::string message = variant("truncated.bin", bytes.substr(0, bytes.size() - 100));
