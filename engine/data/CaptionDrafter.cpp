@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <utility>
 
 #include "engine/data/CaptionText.h"
@@ -157,7 +158,8 @@ private:
     const ClipLabels& labels_;
     StyleWords style_;
 
-    float movingSpeed() const { return f_.movingSeconds > 0.0f ? f_.pathLengthCm / std::max(f_.movingSeconds, 1e-3f) : 0.0f; }
+    // Mean ground speed while moving, cm/s.
+    float movingSpeed() const { return f_.movingSeconds > 0.0f ? f_.pathLengthCm / f_.movingSeconds : 0.0f; }
     bool locomotes() const { return f_.locomotes; }
     bool bows() const {
         return !locomotes() && f_.peakForwardLeanDegrees >= 25.0f && f_.peakForwardLeanDegrees - f_.meanForwardLeanDegrees >= 10.0f;
@@ -272,12 +274,13 @@ private:
     }
 
     struct HandGroup {
-        std::string part;     // "right hand", "both hands"
-        std::string pronoun;  // "it", "them"
-        HandFacts hand;       // for both hands: what holds for each of them
+        std::string part;      // "the right hand", "both hands"
+        std::string pronoun;   // "it", "them"
+        HandFacts hand;        // for both hands: what holds for each of them
+        bool lowers, keepsUp;  // lowered before the end (every hand) / kept up to the end (every hand)
     };
 
-    // What is true of both hands: the lower level, the shorter hold, the fewer waves.
+    // What is true of both hands: the later start, the lower level, the shorter hold, the fewer waves.
     static HandFacts bothHands(const HandFacts& l, const HandFacts& r) {
         HandFacts b = l;
         b.aboveShoulder = l.aboveShoulder && r.aboveShoulder;
@@ -286,20 +289,23 @@ private:
         b.raisedSeconds = std::min(l.raisedSeconds, r.raisedSeconds);
         b.waveReversals = std::min(l.waveReversals, r.waveReversals);
         b.waveAmplitudeCm = std::min(l.waveAmplitudeCm, r.waveAmplitudeCm);
-        b.wave = {std::max(l.wave.start, r.wave.start), std::max(std::max(l.wave.start, r.wave.start), std::min(l.wave.end, r.wave.end))};
+        const float waveStart = std::max(l.wave.start, r.wave.start);   // the overlap of the two waves
+        b.wave = {waveStart, std::max(waveStart, std::min(l.wave.end, r.wave.end))};
         return b;
     }
 
     void addHandBeats(std::vector<Beat>& beats) const {
         const HandFacts& l = f_.leftHand;
         const HandFacts& r = f_.rightHand;
+        const float endBy = f_.durationSeconds - 0.4f;   // lowered before this = "lowers it"
         std::vector<HandGroup> groups;
         if (l.raised && r.raised && std::abs(l.raise.start - r.raise.start) < 0.5f && l.waves == r.waves &&
             l.raiseCount == r.raiseCount) {
-            groups.push_back({"both hands", "them", bothHands(l, r)});
+            groups.push_back({"both hands", "them", bothHands(l, r), std::max(l.raise.end, r.raise.end) < endBy,
+                              std::min(l.raise.end, r.raise.end) >= endBy});
         } else {
-            if (l.raised) groups.push_back({"the left hand", "it", l});
-            if (r.raised) groups.push_back({"the right hand", "it", r});
+            if (l.raised) groups.push_back({"the left hand", "it", l, l.raise.end < endBy, l.raise.end >= endBy});
+            if (r.raised) groups.push_back({"the right hand", "it", r, r.raise.end < endBy, r.raise.end >= endBy});
         }
         for (const HandGroup& g : groups) beats.push_back(handBeat(g));
     }
@@ -318,7 +324,6 @@ private:
         std::vector<Clause> options;
         const std::vector<std::string> whens = whenPhrases(h.raise.start, f_.durationSeconds);
         const bool goodbye = isOneOf(content(), {"bye", "byebye"});
-        const bool lowers = h.raise.end < f_.durationSeconds - 0.4f;
         for (int k = 0; k < 6; ++k) {
             const std::string part = k % 2 == 0 ? g.part : armPart;
             const std::string& level = levels[k % levels.size()];
@@ -335,14 +340,12 @@ private:
             } else if (h.raiseCount == 1 && h.raisedSeconds >= 1.0f && k % 3 != 2) {
                 clause.push_back({"hold", g.pronoun + " there for " + aboutSeconds(h.raisedSeconds)});
             }
-            if (h.raiseCount == 1) {
-                if (lowers)
-                    clause.push_back(k % 3 == 0 ? Verb{"lower", g.pronoun + " again"}
-                                     : k % 3 == 1 ? Verb{"bring", g.pronoun + " back down"}
-                                                  : Verb{"lower", g.pronoun + " to the side" + (both ? "s" : "")});
-                else
-                    clause.push_back({"keep", g.pronoun + " up until the end"});
-            }
+            if (h.raiseCount == 1 && g.lowers)
+                clause.push_back(k % 3 == 0 ? Verb{"lower", g.pronoun + " again"}
+                                 : k % 3 == 1 ? Verb{"bring", g.pronoun + " back down"}
+                                              : Verb{"lower", g.pronoun + " to the side" + (both ? "s" : "")});
+            else if (h.raiseCount == 1 && g.keepsUp)
+                clause.push_back({"keep", g.pronoun + " up until the end"});
             options.push_back(clause);
         }
         return {h.raise.start, 1, options};
@@ -351,7 +354,8 @@ private:
     // A side-to-side oscillation of the fingertips; in a punch, slash, kick or dance it is no greeting.
     Verb waveVerb(const HandFacts& h, const std::string& pronoun, bool goodbye, int k) const {
         const int cycles = (h.waveReversals + 1) / 2;
-        const float hertz = h.wave.seconds() > 0.0f ? 0.5f * h.waveReversals / h.wave.seconds() : 0.0f;
+        // Between the first and the last reversal lie (reversals - 1) half cycles.
+        const float hertz = h.wave.seconds() > 0.0f ? 0.5f * (h.waveReversals - 1) / h.wave.seconds() : 0.0f;
         std::string how = h.waveAmplitudeCm < 15.0f ? "gently" : h.waveAmplitudeCm > 50.0f ? "in big, sweeping arcs" : "";
         if (hertz > 1.8f) how = joinNonEmpty({how, "quickly"}, how.empty() ? "" : " and ");
         std::string count;
@@ -551,7 +555,9 @@ private:
             text += ".";
         }
 
-        const std::string insertWords = insert.size() > 3 ? insert.substr(2, insert.size() - 3) : "";
+        // The style words of the insert, without its spaces and commas: not repeated by an extra.
+        const size_t first = insert.find_first_not_of(" ,"), last = insert.find_last_not_of(" ,");
+        const std::string insertWords = first == std::string::npos ? "" : insert.substr(first, last - first + 1);
         for (const std::string& extra : extras(subject.definite, saidDuration, random)) {
             const int words = wordCount(text);
             if (words >= target) break;
