@@ -25,7 +25,7 @@ constexpr int kSplitCount = 3;
 const char* splitName(Split split);
 
 struct Clip {
-    std::string id;         // unique in the dataset: source stem, "#first#end" when segmented, "#mirror" when mirrored
+    std::string id;         // unique: `source` without extension, + "#first#end" when segmented, + "#mirror" when mirrored
     std::string source;     // the take's BVH, relative to the dataset root, '/' separators
     std::string dataset;    // Bandai: "dataset-1"; plain layout: the BVH's parent folder name
     std::string scenario;   // the unit of the train/val/test split (see Split.h)

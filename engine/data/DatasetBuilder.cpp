@@ -67,7 +67,7 @@ std::vector<Clip> loadTake(const TakeSource& take, const BandaiLabels* bandai, c
         clip.source = take.relative;
         clip.dataset = take.dataset;
         clip.scenario = scenarioName(take.dataset, labels);
-        clip.motion = segments.size() == 1 ? motion : motion.slice(range.first, range.count());
+        clip.motion = segments.size() == 1 ? std::move(motion) : motion.slice(range.first, range.count());
         clip.labels = labels;
         clip.firstFrame = range.first;
         clip.endFrame = range.end;
@@ -208,7 +208,6 @@ LoadedDataset DatasetBuilder::build(const DatasetScan& scan, const Progress& pro
 
     if (!options_.cacheDir.empty()) {
         const uint64_t print = fingerprint(scan);
-        fs::create_directories(options_.cacheDir);
         writeDatasetCache(dataset, print, cacheFile());
         nlohmann::json summary = toJson(out.summary);
         summary["cache_version"] = kDatasetCacheVersion;

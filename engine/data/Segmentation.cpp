@@ -118,6 +118,7 @@ std::vector<int> chooseCuts(const std::vector<float>& smoothedSpeed, float fps, 
 }
 
 std::vector<FrameRange> segmentTake(const motion::Motion& motion, const SegmentOptions& options, uint64_t seed) {
+    if (motion.frameCount() <= secondsToFrames(options.maxSeconds, motion.fps())) return {{0, motion.frameCount()}};
     const std::vector<float> speed =
         gaussianSmooth(keyJointSpeed(motion), options.smoothingSigmaSeconds * motion.fps());
     std::vector<FrameRange> segments;
