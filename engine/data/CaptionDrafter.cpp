@@ -436,8 +436,9 @@ private:
         }
         if (f_.meanHipHeightRatio < 0.88f && !f_.crouches)
             either(Who + " keeps the knees noticeably bent.", "The knees stay noticeably bent.");
-        if (locomotes() && stepping() && f_.cadenceStepsPerMinute > 0.0f) {
-            const float stepCm = movingSpeed() / (f_.cadenceStepsPerMinute / 60.0f);
+        const float stepCm = f_.cadenceStepsPerMinute > 0.0f ? movingSpeed() / (f_.cadenceStepsPerMinute / 60.0f) : 0.0f;
+        // Steps longer than 1.2 m mean missed foot plants (brief contacts when running): say nothing about them.
+        if (locomotes() && stepping() && stepCm > 0.0f && stepCm <= 120.0f) {
             std::vector<std::string> steps;
             if (f_.cadenceStepsPerMinute > 130.0f) steps.push_back("quick");
             else if (f_.cadenceStepsPerMinute < 95.0f) steps.push_back("slow");

@@ -23,8 +23,19 @@ struct ClipLabels {
 };
 
 // `variants` differently worded captions (sentence structure, synonyms, clause order), each of
-// 30-60 words; the same (motion, labels, variants, seed) always gives the same captions.
-// `motion` is in the model skeleton (root Hips, centimetres, Y up, faces +Z, left = +X).
+// 30-60 words (none for variants <= 0); the same (motion, labels, variants, seed) always gives the
+// same captions, and a motion whose facts mirror left-right exactly gets the mirrorCaption of them.
+// `motion` is in the model skeleton (root Hips, centimetres, Y up, faces +Z, left = +X): distances
+// and speeds are read as centimetres. Its facts come from analyseMotion (MotionFacts.h), which
+// throws momask::Error for a motion without the joints it needs.
+//
+// What is said, and from which fact: travelling (speed words from the mean speed while moving,
+// direction relative to the initial facing, distance when it goes straight), a pause before setting
+// off and a stop before the end, turns (side, rough angle, when, while walking or in place), each
+// raised hand (level, when, waving with count and speed, holding, lowering), a bow (a forward lean
+// of 25 degrees or more while not travelling), a crouch, posture, steps, duration. Contents the
+// facts cannot check (punch, kick, slash, guide, call, respond, dance) are said as labelled,
+// without timing; hand oscillations during them are "swings", not waves.
 std::vector<std::string> draftCaptions(const motion::Motion& motion, const ClipLabels& labels, int variants,
                                        uint64_t seed);
 
