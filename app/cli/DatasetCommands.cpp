@@ -66,7 +66,7 @@ void printCaptions(const std::string& clipId, const std::string& dataDir) {
         for (const data::Caption& c : clip.captions) std::printf("  [%s] %s\n", c.human ? "human" : "drafted", c.text.c_str());
         return;
     }
-    throw Error(file.string() + ": no clip with id '" + clipId + "' (ids look like dataset-2_walk_elderly_001 or ...#mirror)");
+    throw Error(file.string() + ": no clip with id '" + clipId + "' (ids are the take's path below the dataset root without .bvh, e.g. dataset-2/data/dataset-2_walk_elderly_001, plus #FIRST#END for a segment and #mirror for a mirrored copy)");
 }
 
 }  // namespace

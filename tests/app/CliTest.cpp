@@ -96,7 +96,7 @@ TEST(Cli, DatasetBuildAndCaptionsOnAPlainFolder) {
     const Run again = momask("dataset build --root '" + (dir / "takes").string() + "' --out '" + (dir / "ds").string() + "'");
     EXPECT_NE(again.out.find("loaded from cache"), std::string::npos) << again.out;
 
-    const Run caps = momask("dataset captions walk_1 --data '" + (dir / "ds").string() + "'");
+    const Run caps = momask("dataset captions mine/walk_1 --data '" + (dir / "ds").string() + "'");
     ASSERT_EQ(caps.exitCode, 0) << caps.out;
     EXPECT_NE(caps.out.find("[human] someone strolls ahead"), std::string::npos) << caps.out;
     EXPECT_NE(momask("dataset captions nope --data '" + (dir / "ds").string() + "'").exitCode, 0);
