@@ -10,8 +10,11 @@ packages=(
   libglfw3-dev libimgui-dev libglm-dev libtinygltf-dev libstb-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev
   xvfb xauth libgl1-mesa-dri mesa-utils      # headless rendering for the app's tests
-  nodejs npm                                 # Khronos' glTF validator runs on node
+  fonts-dejavu-core                          # the app's UI font
 )
+# Khronos' glTF validator runs on node: Debian's nodejs + npm, unless a node with npm is already
+# installed (e.g. NodeSource's nodejs, which bundles npm and conflicts with Debian's npm package).
+command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
 
 missing=()
 for p in "${packages[@]}"; do
