@@ -1,0 +1,174 @@
+#include "engine/generate/MaskedDecoder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "engine/model/MaskingSchedule.h"
+#include "engine/model/SlotMask.h"
+#include "engine/util/Error.h"
+
+namespace momask::generate {
+
+namespace {
+
+// Score of a slot that must never be re-masked (fixed, kept or PAD); confidences are <= 1.
+constexpr double kFixedScore = 1e5;
+
+// Puts the module in eval mode for the lifetime of this object, then restores its training flag.
+class EvalModeScope {
+public:
+    explicit EvalModeScope(torch::nn::Module& module) : module_(module), wasTraining_(module.is_training()) {
+        module_.eval();
+    }
+    ~EvalModeScope() { module_.train(wasTraining_); }
+    EvalModeScope(const EvalModeScope&) = delete;
+    EvalModeScope& operator=(const EvalModeScope&) = delete;
+
+private:
+    torch::nn::Module& module_;
+    bool wasTraining_;
+};
+
+// Gumbel(0, 1) noise of the given shape: -log(-log(u)), logs clamped at 1e-20 (spec §6).
+torch::Tensor gumbelNoise(torch::IntArrayRef shape, torch::Generator& generator) {
+    const torch::Tensor u = torch::rand(shape, generator, torch::kFloat32);
+    return -torch::log(torch::clamp_min(-torch::log(torch::clamp_min(u, 1e-20)), 1e-20));
+}
+
+std::shared_ptr<const GenerationProgress> snapshot(const model::TokenLayout& layout, const torch::Tensor& tokens,
+                                                   const torch::Tensor& fixed, const torch::Tensor& valid, int step,
+                                                   int steps) {
+    auto progress = std::make_shared<GenerationProgress>();
+    progress->step = step;
+    progress->steps = steps;
+    const torch::Tensor shown = tokens.masked_fill(fixed.logical_not(), -1).to(torch::kInt32).contiguous();
+    const std::vector<torch::Tensor> shownBlocks = model::splitByScale(layout, shown);
+    const std::vector<torch::Tensor> validBlocks = model::splitByScale(layout, valid);
+    for (int64_t b = 0; b < tokens.size(0); ++b) {
+        PromptProgress prompt;
+        for (int i = 0; i < layout.scaleCount(); ++i) {
+            const int64_t count = validBlocks[static_cast<size_t>(i)][b].sum().item<int64_t>();
+            const torch::Tensor codes = shownBlocks[static_cast<size_t>(i)][b].narrow(0, 0, count).contiguous();
+            std::vector<int32_t> values(codes.data_ptr<int32_t>(), codes.data_ptr<int32_t>() + count);
+            int64_t fixedCount = 0;
+            for (int32_t code : values) fixedCount += code >= 0 ? 1 : 0;
+            prompt.scaleFraction.push_back(count == 0 ? 1.0
+                                                      : static_cast<double>(fixedCount) / static_cast<double>(count));
+            prompt.scaleTokens.push_back(std::move(values));
+        }
+        progress->prompts.push_back(std::move(prompt));
+    }
+    return progress;
+}
+
+}  // namespace
+
+void DecodeOptions::validate() const {
+    if (steps < 1) throw Error("decode option 'steps': must be >= 1, got " + std::to_string(steps));
+    if (!std::isfinite(guidanceScale)) throw Error("decode option 'guidance_scale': must be finite");
+    if (!(temperature > 0.0) || !std::isfinite(temperature)) {
+        throw Error("decode option 'temperature': must be > 0, got " + std::to_string(temperature));
+    }
+    if (!(topKRatio >= 0.0 && topKRatio < 1.0)) {
+        throw Error("decode option 'top_k_ratio': must be in [0, 1), got " + std::to_string(topKRatio));
+    }
+}
+
+MaskedDecoder::MaskedDecoder(model::MaskedTransformer model, DecodeOptions options)
+    : model_(std::move(model)), options_(options) {
+    options_.validate();
+}
+
+DecodeResult MaskedDecoder::decode(const DecodeRequest& request, const ProgressCallback& onStep,
+                                   const std::atomic<bool>* cancel) {
+    const model::TransformerConfig& config = model_->config();
+    const model::TokenLayout& layout = config.layout;
+    const int64_t codebook = config.codebookSize;
+    const int64_t slots = layout.totalSlots();
+
+    EvalModeScope evalMode(*model_);
+    DecodeResult result;
+    {
+        torch::InferenceMode inference;
+        const torch::Device device = model_->parameters().front().device();
+
+        if (request.latentLengths.dim() != 1 || request.latentLengths.size(0) != request.textFeatures.size(0)) {
+            throw Error("decode: latent lengths must be [B] with B = text batch " +
+                        std::to_string(request.textFeatures.size(0)));
+        }
+        const int64_t batch = request.latentLengths.size(0);
+        if (request.latentLengths.numel() > 0 && request.latentLengths.min().item<int64_t>() < 1) {
+            throw Error("decode: every latent length must be >= 1");
+        }
+        const torch::Tensor valid = model::validSlotMask(layout, request.latentLengths).cpu();
+        torch::Tensor keep = torch::zeros({batch, slots}, torch::kBool);
+        torch::Tensor tokens = torch::full({batch, slots}, config.maskId(), torch::kInt64);
+        tokens.masked_fill_(valid.logical_not(), config.padId());
+        if (request.keepMask.defined()) {
+            if (!request.keepTokens.defined() || request.keepMask.sizes() != tokens.sizes() ||
+                request.keepTokens.sizes() != tokens.sizes() || request.keepMask.scalar_type() != torch::kBool) {
+                throw Error("decode: keepMask (bool) and keepTokens (int64) must both be [B, " + std::to_string(slots) +
+                            "]");
+            }
+            keep = request.keepMask.cpu();
+            const torch::Tensor given = request.keepTokens.cpu().to(torch::kInt64);
+            if (keep.logical_and(valid.logical_not()).any().item<bool>()) {
+                throw Error("decode: keepMask marks a slot beyond the motion's length");
+            }
+            const torch::Tensor keptCodes = given.masked_select(keep);
+            if (keptCodes.numel() > 0 &&
+                (keptCodes.min().item<int64_t>() < 0 || keptCodes.max().item<int64_t>() >= codebook)) {
+                throw Error("decode: keepTokens must hold codes in [0, " + std::to_string(codebook) +
+                            ") on kept slots");
+            }
+            tokens = torch::where(keep, given, tokens);
+        }
+        const torch::Tensor freeSlots = valid.logical_and(keep.logical_not());
+        const torch::Tensor freeCount = freeSlots.sum(1);  // Nv [B]
+
+        model::TextContext text =
+            model_->encodeGuidedText(request.textFeatures.to(device), request.textPadding.to(device));
+        torch::Generator generator = at::detail::createCPUGenerator(options_.seed);
+        const std::vector<double> times = model::decodingTimes(options_.steps);
+        const int64_t topK = std::clamp<int64_t>(
+            static_cast<int64_t>(std::ceil((1.0 - options_.topKRatio) * static_cast<double>(codebook))), 1, codebook);
+
+        torch::Tensor remask = freeSlots;  // t = 0: k = Nv, every free slot
+        for (int step = 0; step < options_.steps; ++step) {
+            if (cancel != nullptr && cancel->load()) {
+                result.status = DecodeStatus::Cancelled;
+                break;
+            }
+            tokens.masked_fill_(remask, config.maskId());
+            const torch::Tensor logits = model_->guidedLogits(tokens.to(device), text, options_.guidanceScale).cpu();
+
+            const auto [topValues, topIndices] = logits.topk(topK, -1);  // [B, S, topK]
+            const torch::Tensor choice =
+                (topValues / options_.temperature + gumbelNoise(topValues.sizes(), generator)).argmax(-1, true);
+            const torch::Tensor prediction = topIndices.gather(-1, choice).squeeze(-1);
+            const torch::Tensor confidence =
+                torch::exp(topValues.gather(-1, choice).squeeze(-1) - logits.logsumexp(-1));  // softmax at prediction
+
+            tokens = torch::where(remask, prediction, tokens);
+            const torch::Tensor score = torch::where(remask, confidence.to(torch::kFloat64),
+                                                     torch::full_like(confidence, kFixedScore, torch::kFloat64));
+            if (step + 1 < options_.steps) {
+                const torch::Tensor k =
+                    model::maskCounts(torch::tensor(times[static_cast<size_t>(step + 1)], torch::kFloat64), freeCount);
+                remask = score.argsort(int64_t{1}).argsort(int64_t{1}) < k.unsqueeze(1);
+            } else {
+                remask = torch::zeros_like(valid);
+            }
+            result.stepsCompleted = step + 1;
+            if (onStep)
+                onStep(snapshot(layout, tokens, valid.logical_and(remask.logical_not()), valid, step, options_.steps));
+        }
+        // Slots due for re-masking after a cancelled step are not fixed: report them as MASK.
+        result.tokens = tokens.masked_fill(remask, config.maskId());
+    }
+    result.tokens = result.tokens.clone();  // a normal tensor again, usable outside InferenceMode
+    return result;
+}
+
+}  // namespace momask::generate

@@ -1,0 +1,75 @@
+#pragma once
+// Iterative masked decoding with classifier-free guidance (spec §4.1-4.2).
+//
+// valid slots come from the latent lengths; "free" slots = valid minus the optional keep mask
+// (inpainting: slots whose given code is fixed from the start), Nv = free slots per prompt.
+// For t in linspace(0, 1, L): k = clamp(round(cos(pi t / 2) Nv), 1, Nv); the k lowest-confidence
+// slots, ranked globally over all scales, are (re)masked and re-predicted; every other slot is fixed
+// for good. Prediction: guided logits u + s (c - u), keep the top ceil((1 - topKRatio) K) logits,
+// Gumbel-max sample with temperature; confidence = softmax of the unfiltered guided logits (no
+// temperature) at the prediction. The first step predicts every free slot, the last re-predicts one.
+//
+// Reproducible: every random number comes from a CPU generator seeded with options.seed.
+// The text keys/values are computed once per decode() (MaskedTransformer's TextContext).
+#include <torch/torch.h>
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+
+#include "engine/generate/GenerationProgress.h"
+#include "engine/model/MaskedTransformer.h"
+
+namespace momask::generate {
+
+struct DecodeOptions {
+    int steps = 16;              // L (released SnapMoGen eval cfg 16; paper 10)
+    double guidanceScale = 4.0;  // s (released eval cfg 4; paper 5); 1 = conditional only
+    double temperature = 1.0;    // > 0, divides the filtered logits before the Gumbel noise
+    double topKRatio = 0.9;      // in [0, 1): keep the top ceil((1 - ratio) K) logits per slot
+    uint64_t seed = 100039;      // released eval seed
+
+    void validate() const;  // throws momask::Error naming the option
+};
+
+// Shapes: B prompts, L text tokens, S slots (model config layout).
+struct DecodeRequest {
+    torch::Tensor textFeatures;   // [B, L, Dt] float32
+    torch::Tensor textPadding;    // [B, L] bool, true = pad
+    torch::Tensor latentLengths;  // [B] int64, n = frames / 4, in [1, maxLatent]
+    torch::Tensor keepMask;       // optional [B, S] bool: slots fixed from the start (valid slots only)
+    torch::Tensor keepTokens;     // [B, S] int64 with codes < K where keepMask is true (required with keepMask)
+};
+
+enum class DecodeStatus { Completed, Cancelled };
+
+struct DecodeResult {
+    DecodeStatus status = DecodeStatus::Completed;
+    int stepsCompleted = 0;
+    // [B, S] int64 on the CPU: codes < K on every valid slot, PAD (K + 1) elsewhere. When cancelled:
+    // the state after the last completed step, MASK (K) on the slots that were not fixed yet.
+    torch::Tensor tokens;
+};
+
+using ProgressCallback = std::function<void(std::shared_ptr<const GenerationProgress>)>;
+
+class MaskedDecoder {
+public:
+    MaskedDecoder(model::MaskedTransformer model, DecodeOptions options);
+
+    const DecodeOptions& options() const { return options_; }
+
+    // Runs the model in eval mode under InferenceMode (its training flag is restored afterwards).
+    // onStep (optional) is called on the calling thread after every step. `cancel` (optional) is
+    // checked before every step: once it is true, decode returns Cancelled without another step.
+    // Throws momask::Error for inputs that do not match the model.
+    DecodeResult decode(const DecodeRequest& request, const ProgressCallback& onStep = {},
+                        const std::atomic<bool>* cancel = nullptr);
+
+private:
+    model::MaskedTransformer model_;
+    DecodeOptions options_;
+};
+
+}  // namespace momask::generate

@@ -1,0 +1,33 @@
+#pragma once
+// Training-time corruption of token sequences for the masked transformer (spec §3.4, BERT-style).
+// Per sample: tau ~ U(0,1), k = clamp(round(S cos(pi tau / 2)), 1) with S = all slots (PAD included);
+// k slots drawn by a random permutation, intersected with the valid slots -> the mask set M (the
+// only slots that carry a loss). Inputs on M: a random code with randomCodeProb, else MASK with
+// maskProb, else the true token. Valid slots outside M become a random code with perturbProb.
+// With conditionDropProb a sample's text features are dropped (zeroed) for classifier-free guidance.
+#include <torch/torch.h>
+
+#include <cstdint>
+
+namespace momask::model {
+
+struct CorruptionConfig {
+    double randomCodeProb = 0.1;     // on M: uniform random code (spec 0.1)
+    double maskProb = 0.88;          // on M, of the rest: MASK (spec 0.88 -> 79.2 % of M overall)
+    double perturbProb = 0.1;        // valid slots outside M: random code, no loss (cfg pert_prob 0.1)
+    double conditionDropProb = 0.1;  // per sample: zero the text features (cfg cond_drop_prob 0.1)
+};
+
+struct CorruptedTokens {
+    torch::Tensor inputs;         // [B, S] int64: the transformer input
+    torch::Tensor maskSet;        // [B, S] bool: M (always within the valid slots)
+    torch::Tensor dropCondition;  // [B] bool: samples whose text condition is dropped
+};
+
+// tokens [B, S] int64 (codes < codebookSize on valid slots; PAD elsewhere, left unchanged),
+// valid [B, S] bool. Codes are drawn from [0, codebookSize); MASK = codebookSize. Every random number
+// comes from `generator` (a CPU generator), so a seed reproduces the corruption exactly.
+CorruptedTokens corruptTokens(const torch::Tensor& tokens, const torch::Tensor& valid, int64_t codebookSize,
+                              const CorruptionConfig& config, torch::Generator& generator);
+
+}  // namespace momask::model

@@ -1,0 +1,118 @@
+#include "engine/model/TransformerConfig.h"
+
+#include "engine/model/JsonFields.h"
+#include "engine/util/Error.h"
+
+namespace momask::model {
+
+namespace {
+
+void requireProbability(double value, const std::string& where, const std::string& field) {
+    if (!(value >= 0.0 && value <= 1.0)) {
+        throw Error(where + ": field '" + field + "': must be in [0, 1], got " + std::to_string(value));
+    }
+}
+
+void requirePositive(int value, const std::string& where, const std::string& field) {
+    if (value <= 0) throw Error(where + ": field '" + field + "': must be positive, got " + std::to_string(value));
+}
+
+}  // namespace
+
+const char* fuseModeName(FuseMode mode) { return mode == FuseMode::CrossAttention ? "cross_attention" : "in_context"; }
+
+void TransformerConfig::validate(const std::string& where) const {
+    requirePositive(codebookSize, where, "codebook_size");
+    requirePositive(textDim, where, "text_dim");
+    requirePositive(tokenEmbeddingDim, where, "token_embedding_dim");
+    requirePositive(modelDim, where, "model_dim");
+    requirePositive(layers, where, "layers");
+    requirePositive(heads, where, "heads");
+    requirePositive(feedForwardDim, where, "feed_forward_dim");
+    requirePositive(layout.maxLatent, where, "max_latent");
+    if (modelDim % 2 != 0)
+        throw Error(where + ": field 'model_dim': must be even (sinusoidal PE), got " + std::to_string(modelDim));
+    if (modelDim % heads != 0) {
+        throw Error(where + ": field 'heads': " + std::to_string(heads) + " does not divide model_dim " +
+                    std::to_string(modelDim));
+    }
+    if (layout.scales.empty() || layout.scales.back() != 1) {
+        throw Error(where + ": field 'scales': must be non-empty, coarse first, ending with 1");
+    }
+    for (int s : layout.scales) {
+        if (s <= 0 || layout.maxLatent % s != 0) {
+            throw Error(where + ": field 'scales': " + std::to_string(s) + " does not divide max_latent " +
+                        std::to_string(layout.maxLatent));
+        }
+    }
+    if (maxPositions < layout.totalSlots()) {
+        throw Error(where + ": field 'max_positions': " + std::to_string(maxPositions) + " < total slots " +
+                    std::to_string(layout.totalSlots()));
+    }
+    if (!(dropout >= 0.0 && dropout < 1.0)) {
+        throw Error(where + ": field 'dropout': must be in [0, 1), got " + std::to_string(dropout));
+    }
+    const std::string corruptionWhere = where + ".corruption";
+    requireProbability(corruption.randomCodeProb, corruptionWhere, "random_code_prob");
+    requireProbability(corruption.maskProb, corruptionWhere, "mask_prob");
+    requireProbability(corruption.perturbProb, corruptionWhere, "perturb_prob");
+    requireProbability(corruption.conditionDropProb, corruptionWhere, "condition_drop_prob");
+}
+
+nlohmann::json toJson(const TransformerConfig& config) {
+    return {
+        {"codebook_size", config.codebookSize},
+        {"scales", config.layout.scales},
+        {"max_latent", config.layout.maxLatent},
+        {"text_dim", config.textDim},
+        {"token_embedding_dim", config.tokenEmbeddingDim},
+        {"model_dim", config.modelDim},
+        {"layers", config.layers},
+        {"heads", config.heads},
+        {"feed_forward_dim", config.feedForwardDim},
+        {"dropout", config.dropout},
+        {"max_positions", config.maxPositions},
+        {"fuse_mode", fuseModeName(config.fuseMode)},
+        {"corruption",
+         {{"random_code_prob", config.corruption.randomCodeProb},
+          {"mask_prob", config.corruption.maskProb},
+          {"perturb_prob", config.corruption.perturbProb},
+          {"condition_drop_prob", config.corruption.conditionDropProb}}},
+    };
+}
+
+TransformerConfig transformerConfigFromJson(const nlohmann::json& json, const std::string& where) {
+    JsonFields reader(json, where);
+    TransformerConfig config;
+    config.codebookSize = reader.get<int>("codebook_size");
+    config.layout.scales = reader.get<std::vector<int>>("scales");
+    config.layout.maxLatent = reader.get<int>("max_latent");
+    config.textDim = reader.get<int>("text_dim");
+    config.tokenEmbeddingDim = reader.get<int>("token_embedding_dim");
+    config.modelDim = reader.get<int>("model_dim");
+    config.layers = reader.get<int>("layers");
+    config.heads = reader.get<int>("heads");
+    config.feedForwardDim = reader.get<int>("feed_forward_dim");
+    config.dropout = reader.get<double>("dropout");
+    config.maxPositions = reader.get<int>("max_positions");
+    const auto mode = reader.get<std::string>("fuse_mode");
+    if (mode == "cross_attention") {
+        config.fuseMode = FuseMode::CrossAttention;
+    } else if (mode == "in_context") {
+        config.fuseMode = FuseMode::InContext;
+    } else {
+        throw reader.error("fuse_mode", "expected \"cross_attention\" or \"in_context\", got \"" + mode + "\"");
+    }
+    const auto corruptionJson = reader.get<nlohmann::json>("corruption");
+    JsonFields corruption(corruptionJson, where + ".corruption");
+    config.corruption.randomCodeProb = corruption.get<double>("random_code_prob");
+    config.corruption.maskProb = corruption.get<double>("mask_prob");
+    config.corruption.perturbProb = corruption.get<double>("perturb_prob");
+    config.corruption.conditionDropProb = corruption.get<double>("condition_drop_prob");
+    corruption.rejectUnknown();
+    reader.rejectUnknown();
+    config.validate(where);
+    return config;
+}
+
+}  // namespace momask::model

@@ -1,0 +1,149 @@
+#include <gtest/gtest.h>
+
+#include "TinyTransformer.h"
+#include "engine/model/MaskedTransformer.h"
+#include "engine/model/SlotMask.h"
+#include "engine/util/Error.h"
+
+using namespace momask::model;
+using momask::test::randomText;
+using momask::test::tinyTransformerConfig;
+
+namespace {
+
+// Tokens [B, S] for the given latent lengths: random codes or MASK on valid slots, PAD elsewhere.
+torch::Tensor randomTokens(const TransformerConfig& config, const torch::Tensor& lengths, uint64_t seed) {
+    torch::Generator generator = at::detail::createCPUGenerator(seed);
+    const int64_t slots = config.layout.totalSlots();
+    torch::Tensor tokens =
+        torch::randint(0, config.codebookSize + 1, {lengths.size(0), slots}, generator, torch::kInt64);
+    return tokens.masked_fill(validSlotMask(config.layout, lengths).logical_not(), config.padId());
+}
+
+class MaskedTransformerModes : public ::testing::TestWithParam<FuseMode> {};
+
+}  // namespace
+
+TEST_P(MaskedTransformerModes, ProducesLogitsThatDependOnTheText) {
+    torch::manual_seed(1);
+    MaskedTransformer model(tinyTransformerConfig(GetParam()));
+    model->eval();
+    const TransformerConfig& config = model->config();
+    const torch::Tensor lengths = torch::tensor({8, 5}, torch::kInt64);
+    const torch::Tensor tokens = randomTokens(config, lengths, 2);
+    const auto text = randomText({4, 6}, 6, config.textDim, 3);
+    const auto other = randomText({4, 6}, 6, config.textDim, 4);
+    torch::NoGradGuard noGrad;
+    const torch::Tensor logits = model->forward(tokens, text.features, text.padding);
+    ASSERT_EQ(logits.sizes(), (std::vector<int64_t>{2, config.layout.totalSlots(), config.codebookSize}));
+    EXPECT_TRUE(torch::isfinite(logits).all().item<bool>());
+    const torch::Tensor otherLogits = model->forward(tokens, other.features, other.padding);
+    EXPECT_GT((logits - otherLogits).abs().max().item<double>(), 1e-4);
+}
+
+TEST_P(MaskedTransformerModes, IgnoresPaddedTextTokens) {
+    torch::manual_seed(5);
+    MaskedTransformer model(tinyTransformerConfig(GetParam()));
+    model->eval();
+    const TransformerConfig& config = model->config();
+    const torch::Tensor tokens = randomTokens(config, torch::tensor({7, 8}, torch::kInt64), 6);
+    auto text = randomText({3, 5}, 9, config.textDim, 7);
+    torch::NoGradGuard noGrad;
+    const torch::Tensor logits = model->forward(tokens, text.features, text.padding);
+    // Different features under the padding, and fewer padded columns: the same logits.
+    torch::Tensor changed = text.features.clone();
+    changed.masked_fill_(text.padding.unsqueeze(-1), 3.0f);
+    EXPECT_TRUE(torch::allclose(model->forward(tokens, changed, text.padding), logits, 1e-5, 1e-5));
+    EXPECT_TRUE(torch::allclose(model->forward(tokens, text.features.narrow(1, 0, 5), text.padding.narrow(1, 0, 5)),
+                                logits, 1e-5, 1e-5));
+}
+
+TEST_P(MaskedTransformerModes, SlotsDoNotAttendToPadSlots) {
+    torch::manual_seed(8);
+    MaskedTransformer model(tinyTransformerConfig(GetParam()));
+    model->eval();
+    const TransformerConfig& config = model->config();
+    const auto text = randomText({6}, 6, config.textDim, 9);
+    // Length 4 vs 6: the extra slots of the longer one are real tokens in one input and PAD in the other.
+    const torch::Tensor shortTokens = randomTokens(config, torch::tensor({4}, torch::kInt64), 10);
+    torch::Tensor longTokens = randomTokens(config, torch::tensor({8}, torch::kInt64), 11);
+    const torch::Tensor valid = validSlotMask(config.layout, torch::tensor({4}, torch::kInt64));
+    longTokens = torch::where(valid, shortTokens, longTokens);
+    torch::NoGradGuard noGrad;
+    const torch::Tensor a = model->forward(shortTokens, text.features, text.padding).index({valid});
+    const torch::Tensor b = model->forward(longTokens, text.features, text.padding).index({valid});
+    EXPECT_GT((a - b).abs().max().item<double>(), 1e-4);  // real extra tokens do change the context
+    // ...while PAD slots are invisible: changing the PAD embedding leaves every real slot unchanged.
+    model->named_parameters()["token_emb.weight"][config.padId()].normal_(0.0, 5.0);
+    EXPECT_TRUE(
+        torch::allclose(model->forward(shortTokens, text.features, text.padding).index({valid}), a, 1e-5, 1e-5));
+}
+
+INSTANTIATE_TEST_SUITE_P(BothFuseModes, MaskedTransformerModes,
+                         ::testing::Values(FuseMode::CrossAttention, FuseMode::InContext),
+                         [](const auto& mode) { return std::string(fuseModeName(mode.param)); });
+
+TEST(MaskedTransformer, CachedTextKeysValuesGiveTheSameLogitsAsRecomputing) {
+    torch::manual_seed(12);
+    MaskedTransformer model(tinyTransformerConfig());
+    model->eval();
+    const TransformerConfig& config = model->config();
+    const torch::Tensor lengths = torch::tensor({8, 3, 6}, torch::kInt64);
+    const auto text = randomText({6, 2, 4}, 6, config.textDim, 13);
+    torch::InferenceMode inference;
+    const TextContext cached = model->encodeText(text.features, text.padding);
+    ASSERT_EQ(cached.layerKeysValues.size(), static_cast<size_t>(config.layers));
+    for (uint64_t step = 0; step < 3; ++step) {  // several decoding steps reuse one context
+        const torch::Tensor tokens = randomTokens(config, lengths, 20 + step);
+        const torch::Tensor reused = model->logits(tokens, cached);
+        const torch::Tensor recomputed = model->forward(tokens, text.features, text.padding);
+        EXPECT_TRUE(torch::allclose(reused, recomputed, 1e-6, 1e-6)) << "step " << step;
+    }
+}
+
+TEST(MaskedTransformer, GuidanceIsUPlusScaleTimesCMinusU) {
+    torch::manual_seed(14);
+    MaskedTransformer model(tinyTransformerConfig());
+    model->eval();
+    const TransformerConfig& config = model->config();
+    const torch::Tensor tokens = randomTokens(config, torch::tensor({8, 4}, torch::kInt64), 15);
+    const auto text = randomText({5, 3}, 6, config.textDim, 16);
+    torch::InferenceMode inference;
+    const TextContext guided = model->encodeGuidedText(text.features, text.padding);
+    const torch::Tensor c = model->forward(tokens, text.features, text.padding);
+    const torch::Tensor u = model->forward(tokens, torch::zeros_like(text.features), text.padding);
+    EXPECT_GT((c - u).abs().max().item<double>(), 1e-4);
+    EXPECT_TRUE(torch::allclose(model->guidedLogits(tokens, guided, 1.0), c, 1e-6, 1e-6));
+    EXPECT_TRUE(torch::allclose(model->guidedLogits(tokens, guided, 4.0), u + 4.0 * (c - u), 1e-5, 1e-5));
+    EXPECT_TRUE(torch::allclose(model->guidedLogits(tokens, guided, 0.0), u, 1e-6, 1e-6));
+}
+
+TEST(MaskedTransformer, RejectsInputsThatDoNotMatchTheConfig) {
+    MaskedTransformer model(tinyTransformerConfig());
+    const TransformerConfig& config = model->config();
+    const auto text = randomText({3}, 4, config.textDim, 17);
+    const torch::Tensor tokens = randomTokens(config, torch::tensor({8}, torch::kInt64), 18);
+    torch::NoGradGuard noGrad;
+    EXPECT_THROW(model->forward(tokens.narrow(1, 0, 5), text.features, text.padding), momask::Error);
+    EXPECT_THROW(model->forward(tokens + 100, text.features, text.padding), momask::Error);
+    EXPECT_THROW(model->forward(tokens, text.features.narrow(2, 0, 3), text.padding), momask::Error);
+    EXPECT_THROW(model->forward(tokens, text.features, torch::ones_like(text.padding)), momask::Error);
+}
+
+TEST(MaskedTransformer, InitialisesLikeTheReference) {
+    torch::manual_seed(19);
+    TransformerConfig config = tinyTransformerConfig();
+    config.modelDim = 128;
+    config.feedForwardDim = 256;
+    MaskedTransformer model(config);
+    const auto params = model->named_parameters();
+    EXPECT_NEAR(params["head_out.weight"].std().item<double>(), 0.02, 0.002);
+    EXPECT_NEAR(params["token_emb.weight"].std().item<double>(), 0.02, 0.002);
+    EXPECT_NEAR(params["layers.0.self_attn.out_proj.weight"].std().item<double>(), 0.02, 0.002);
+    EXPECT_EQ(params["layers.0.linear1.bias"].abs().max().item<double>(), 0.0);
+    EXPECT_EQ(params["head_norm.weight"].min().item<double>(), 1.0);
+    // in_proj keeps PyTorch's Xavier-uniform: std = sqrt(2 / (d + 3d)).
+    EXPECT_NEAR(params["layers.0.multihead_attn.in_proj_weight"].std().item<double>(), std::sqrt(2.0 / (4.0 * 128)),
+                0.003);
+    EXPECT_EQ(model->named_buffers()["position_encoding"].sizes(), (std::vector<int64_t>{32, 128}));
+}
