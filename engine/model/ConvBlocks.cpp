@@ -1,0 +1,58 @@
+#include "engine/model/ConvBlocks.h"
+
+namespace momask::model {
+
+namespace nn = torch::nn;
+
+ResBlockImpl::ResBlockImpl(int width, int dilation, double dropout) {
+    conv1 = register_module("conv1", nn::Conv1d(nn::Conv1dOptions(width, width, 3).padding(dilation).dilation(dilation)));
+    conv2 = register_module("conv2", nn::Conv1d(nn::Conv1dOptions(width, width, 1)));
+    drop = register_module("dropout", nn::Dropout(dropout));
+}
+
+torch::Tensor ResBlockImpl::forward(const torch::Tensor& x) {
+    return x + drop(conv2(torch::relu(conv1(torch::relu(x)))));
+}
+
+Resnet1DImpl::Resnet1DImpl(int width, const std::vector<int>& dilations, double dropout) {
+    blocks = register_module("blocks", nn::ModuleList());
+    for (int d : dilations) blocks->push_back(ResBlock(width, d, dropout));
+}
+
+torch::Tensor Resnet1DImpl::forward(torch::Tensor x) {
+    for (const auto& block : *blocks) x = block->as<ResBlock>()->forward(x);
+    return x;
+}
+
+AttnBlockImpl::AttnBlockImpl(int width, int heads, double attentionDropout) {
+    norm = register_module("norm", nn::LayerNorm(nn::LayerNormOptions({width})));
+    attention = register_module("attention",
+                                nn::MultiheadAttention(nn::MultiheadAttentionOptions(width, heads).dropout(attentionDropout)));
+}
+
+torch::Tensor AttnBlockImpl::forward(const torch::Tensor& x, const torch::Tensor& lengths) {
+    const auto sequence = x.permute({2, 0, 1});   // [T, B, W]
+    const auto y = norm(sequence);
+    const auto attended = std::get<0>(attention(y, y, y, paddingMask(lengths, x.size(2)), /*need_weights=*/false));
+    return x + attended.permute({1, 2, 0});
+}
+
+torch::Tensor paddingMask(const torch::Tensor& lengths, int64_t steps) {
+    const auto t = torch::arange(steps, lengths.options().dtype(torch::kLong));
+    return t.unsqueeze(0) >= lengths.to(torch::kLong).unsqueeze(1);
+}
+
+void initXavierNormal(torch::nn::Module& module) {
+    torch::NoGradGuard noGrad;
+    for (auto& m : module.modules(/*include_self=*/true)) {
+        if (auto* conv = m->as<nn::Conv1d>()) {
+            nn::init::xavier_normal_(conv->weight);
+            if (conv->bias.defined()) nn::init::zeros_(conv->bias);
+        } else if (auto* linear = m->as<nn::Linear>()) {
+            nn::init::xavier_normal_(linear->weight);
+            if (linear->bias.defined()) nn::init::zeros_(linear->bias);
+        }
+    }
+}
+
+}  // namespace momask::model
