@@ -1,0 +1,61 @@
+#pragma once
+// Strict reading of one JSON config object: every read names the field on error, and
+// rejectUnknown() refuses keys nobody read (a typo in a config must not pass silently).
+// Errors read "WHERE: field 'KEY': WHY".
+#include <set>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/util/Error.h"
+
+namespace momask::model {
+
+class JsonFields {
+public:
+    JsonFields(const nlohmann::json& object, std::string where) : object_(object), where_(std::move(where)) {
+        if (!object_.is_object()) throw Error(where_ + ": expected a JSON object");
+    }
+
+    bool has(const std::string& key) const { return object_.contains(key); }
+
+    template <typename T>
+    T get(const std::string& key) {
+        const auto it = object_.find(key);
+        if (it == object_.end()) throw error(key, "missing");
+        used_.insert(key);
+        try {
+            return it->template get<T>();
+        } catch (const nlohmann::json::exception&) {
+            throw error(key, "wrong type (" + std::string(it->type_name()) + ")");
+        }
+    }
+
+    template <typename T>
+    T getOr(const std::string& key, T fallback) {
+        return has(key) ? get<T>(key) : fallback;
+    }
+
+    // A positive integer field.
+    int positive(const std::string& key) {
+        const int value = get<int>(key);
+        if (value <= 0) throw error(key, "must be positive, got " + std::to_string(value));
+        return value;
+    }
+
+    void rejectUnknown() const {
+        for (const auto& item : object_.items())
+            if (!used_.count(item.key())) throw error(item.key(), "unknown field");
+    }
+
+    Error error(const std::string& key, const std::string& why) const {
+        return Error(where_ + ": field '" + key + "': " + why);
+    }
+
+private:
+    const nlohmann::json& object_;
+    std::string where_;
+    std::set<std::string> used_;
+};
+
+}  // namespace momask::model
