@@ -59,7 +59,7 @@ TEST(Rotation, EulerIsPreciseNearGimbalLock) {
         const glm::quat q = quatFromEulerDegrees("ZXY", {87.0f, x, 4.5f});
         const glm::quat back = quatFromEulerDegrees("ZXY", eulerDegreesFromQuat("ZXY", q));
         float worst = 0.0f;   // radians, small-angle: how far a unit vector lands from where it should
-        for (const glm::vec3 v : {glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1)})
+        for (const glm::vec3& v : {glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1)})
             worst = std::max(worst, glm::length(q * v - back * v));
         EXPECT_LT(worst, 1e-5f) << "x = " << x;
     }
