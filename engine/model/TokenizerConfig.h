@@ -56,7 +56,10 @@ struct TokenizerConfig {
     nlohmann::json toJson() const;
     static TokenizerConfig fromJson(const nlohmann::json& json, const std::string& where);
 
-    // The CPU default for a skeleton of `joints` joints (above: ~3.1 M parameters, 3 scales).
+    // The CPU default for a skeleton of `joints` joints: the values above (5.9 M parameters for 21
+    // joints; 3 scales = 140 token slots for 320 frames). Sized for ~20-25 min of training on 2
+    // cores (see MotionTokenizerBenchTest.cpp for the step-time benchmark); width 192 (3.4 M) is
+    // about 1.5x faster per step.
     static TokenizerConfig cpuDefault(int joints = 21);
     // The released SnapMoGen model (296-dim features, 24 joints, 23.7 M parameters): width and code
     // dim 512, K 2048, scales {2, 1}. commitWeight is 0.128 here: the reference code's commitment

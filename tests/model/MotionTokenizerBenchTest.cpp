@@ -1,9 +1,12 @@
 // Timing of training steps of the default tokenizer (not a correctness test; disabled by default):
 //   model_tests --gtest_also_run_disabled_tests --gtest_filter='MotionTokenizerBench.*'
-// MOMASK_BENCH_WIDTH / _CODE_DIM / _K override the default's width, code dim and codebook size.
+// MOMASK_BENCH_WIDTH / _CODE_DIM / _K override the default's width, code dim and codebook size,
+// MOMASK_BENCH_THREADS the thread count (2). Prints wall time and process CPU time per step: on a
+// busy machine the single-thread CPU time is the honest number (wall time includes waiting).
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 
@@ -25,7 +28,7 @@ int envInt(const char* name, int fallback) {
 }  // namespace
 
 TEST(MotionTokenizerBench, DISABLED_TrainingStepTimeAtBatch32) {
-    torch::set_num_threads(2);
+    torch::set_num_threads(envInt("MOMASK_BENCH_THREADS", 2));
     torch::manual_seed(0);
     auto c = TokenizerConfig::cpuDefault(21);
     c.width = envInt("MOMASK_BENCH_WIDTH", c.width);
@@ -42,19 +45,22 @@ TEST(MotionTokenizerBench, DISABLED_TrainingStepTimeAtBatch32) {
     for (int frames : {64, 96, 128, 160}) {
         const auto lengths = torch::full({32}, frames, torch::kLong);
         const auto batch = test::smoothFeatures(32, frames, c.featureDim, lengths);
-        double seconds = 0;
+        double seconds = 0, cpuSeconds = 0;
         const int steps = 4;
         for (int step = 0; step <= steps; ++step) {
             const auto start = std::chrono::steady_clock::now();
+            const std::clock_t cpuStart = std::clock();
             const auto out = tokenizer->forward(batch, lengths);
             const auto terms = loss(out.reconstruction, batch, lengths, out.commitLoss);
             adam.zero_grad();
             terms.total.backward();
             torch::nn::utils::clip_grad_norm_(tokenizer->parameters(), 0.5);
             adam.step();
-            if (step > 0) seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            if (step == 0) continue;
+            seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            cpuSeconds += static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
         }
-        std::printf("batch 32 x %3d frames: %.3f s per training step (%.0f frames/s)\n", frames, seconds / steps,
-                    32.0 * frames * steps / seconds);
+        std::printf("batch 32 x %3d frames: %.3f s wall, %.3f s CPU per training step (%.0f frames/s wall)\n", frames,
+                    seconds / steps, cpuSeconds / steps, 32.0 * frames * steps / seconds);
     }
 }
