@@ -1,11 +1,12 @@
 # momask_engine: everything that is not pixels. No OpenGL, GLFW or ImGui here.
 # Each room is globbed so that adding a file needs no CMake edit.
-#   momask_engine  motion/ features/ data/ util/  (no libtorch: fast to build, used everywhere)
+#   momask_engine  motion/ features/ data/ eval/ util/ (no libtorch: fast to build, used everywhere)
 #   momask_model   model/ train/ generate/        (libtorch; <torch/torch.h> as a precompiled header)
 file(GLOB MOMASK_ENGINE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/motion/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/features/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/data/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/eval/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/util/*.cpp)
 
 add_library(momask_engine STATIC ${MOMASK_ENGINE_SOURCES})

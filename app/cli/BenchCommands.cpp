@@ -1,11 +1,23 @@
 // momask bench ...: speed measurements whose numbers go into docs/BENCHMARKS.md.
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
+#include <vector>
+
+#include <torch/torch.h>
 
 #include "app/cli/Command.h"
+#include "engine/data/Clip.h"
 #include "engine/data/DatasetBuilder.h"
+#include "engine/generate/GenerationFlops.h"
+#include "engine/generate/Generator.h"
+#include "engine/generate/RandomModel.h"
+#include "engine/motion/Bvh.h"
+#include "engine/util/BlasCheck.h"
 #include "engine/util/Error.h"
 
 namespace momask::cli {
@@ -43,6 +55,150 @@ void benchDataset(const std::string& root, const std::string& out, int loads) {
     std::printf("cache size %.1f MB\n", static_cast<double>(bytes) / 1e6);
 }
 
+struct GenerateBenchArgs {
+    std::string model, skeleton;
+    bool random = false;
+    int threads = 2, steps = 16, batch = 8, repeats = 3;
+    double guidance = 4.0, seconds = 10.0;
+};
+
+// Deletes a scratch model directory when the bench ends.
+class ScratchDirectory {
+public:
+    ScratchDirectory()
+        : path_(std::filesystem::temp_directory_path() / ("momask-bench-random-" + std::to_string(getpid()))) {
+        std::filesystem::remove_all(path_);
+    }
+    ~ScratchDirectory() {
+        std::error_code ignored;
+        std::filesystem::remove_all(path_, ignored);
+    }
+    ScratchDirectory(const ScratchDirectory&) = delete;
+    ScratchDirectory& operator=(const ScratchDirectory&) = delete;
+    const std::filesystem::path& path() const { return path_; }
+
+private:
+    std::filesystem::path path_;
+};
+
+// Float matmul rate of this machine in FLOP/s: the best of five 2048 x 2048 products after a warm-up.
+double matmulRate() {
+    constexpr int64_t n = 2048;
+    const torch::Tensor a = torch::randn({n, n}), b = torch::randn({n, n});
+    torch::mm(a, b);
+    double best = 1e30;
+    for (int i = 0; i < 5; ++i) {
+        const auto start = std::chrono::steady_clock::now();
+        torch::mm(a, b);
+        best = std::min(best, secondsSince(start));
+    }
+    return 2.0 * n * n * n / best;
+}
+
+const std::vector<std::string> kBenchPrompts = {
+    "a person walks forward, turns around and walks back.",
+    "someone waves with the right hand and then bows.",
+    "a man runs in a circle and stops.",
+    "a woman jumps twice and raises both arms.",
+    "a person crouches down slowly and stands up again.",
+    "someone kicks with the left leg, then spins around.",
+    "a person steps back cautiously while looking around.",
+    "a dancer sways from side to side with the arms open.",
+};
+
+struct Measured {
+    generate::GenerationTimings timings;   // the fastest of the repeats
+    generate::GenerationFlops flops;
+    int motions = 1;
+};
+
+Measured measure(generate::Generator& generator, model::MotionModel& loaded, const GenerateBenchArgs& a, int prompts) {
+    generate::GenerationRequest request;
+    for (int i = 0; i < prompts; ++i) request.prompts.push_back(kBenchPrompts[static_cast<size_t>(i) % kBenchPrompts.size()]);
+    request.seconds = a.seconds;
+    request.options.decoding.steps = a.steps;
+    request.options.decoding.guidanceScale = a.guidance;
+    Measured m;
+    m.motions = prompts;
+    double best = 1e30;
+    for (int r = 0; r < a.repeats; ++r) {
+        const generate::GenerationResult result = generator.generate(request);
+        if (result.timings.totalMs() < best) {
+            best = result.timings.totalMs();
+            m.timings = result.timings;
+        }
+    }
+    generate::GenerationShape shape;
+    shape.prompts = prompts;
+    shape.motions = prompts;
+    shape.textTokens = static_cast<int>(loaded.textEncoder()->tokenizer().encode(request.prompts).ids.size(1));
+    shape.frames = generator.framesFor(a.seconds);
+    shape.steps = a.steps;
+    shape.guided = a.guidance != 1.0;
+    m.flops = generate::generationFlops(loaded.textEncoder()->config().t5, loaded.transformer()->config(),
+                                        loaded.tokenizer()->config(),
+                                        loaded.hasRefiner() ? &loaded.refiner()->config() : nullptr, shape);
+    return m;
+}
+
+void printRow(const char* name, double ms1, double flops1, double msB, double flopsB, int batch, double rate) {
+    std::printf("%-18s %10.1f %9.2f %9.1f %12.1f %10.2f %10.1f\n", name, ms1, flops1 / 1e9, flops1 / rate * 1e3, msB / batch,
+                flopsB / batch / 1e9, flopsB / batch / rate * 1e3);
+}
+
+// Latency of one clip and per clip in a batch, by stage, beside the compute floor FLOPs / matmul rate.
+void benchGenerate(const GenerateBenchArgs& a) {
+    warnIfReferenceBlas();
+    torch::set_num_threads(a.threads);
+    std::unique_ptr<ScratchDirectory> scratch;
+    std::filesystem::path dir = a.model;
+    if (a.random) {
+        const std::filesystem::path fromModel = a.skeleton.empty() ? model::defaultModelDirectory(model::executableDirectory())
+                                                                   : std::filesystem::path();
+        const motion::Skeleton skeleton =
+            a.skeleton.empty() ? model::ModelDirectory(fromModel).skeleton() : motion::readBvh(a.skeleton).skeleton();
+        scratch = std::make_unique<ScratchDirectory>();
+        dir = scratch->path();
+        generate::writeRandomModel(dir, skeleton, data::kDatasetFps, generate::RandomModelParts::defaults(skeleton.jointCount()));
+    } else if (dir.empty()) {
+        dir = model::defaultModelDirectory(model::executableDirectory());
+    }
+    auto loaded = std::make_shared<model::MotionModel>(model::MotionModel::load(dir));
+    generate::Generator generator(loaded);
+    const double rate = matmulRate();
+
+    generate::GenerationRequest warmUp;
+    warmUp.prompts = {kBenchPrompts.front()};
+    warmUp.seconds = a.seconds;
+    warmUp.options.decoding.steps = 1;
+    generator.generate(warmUp);
+    const Measured one = measure(generator, *loaded, a, 1);
+    const Measured batch = measure(generator, *loaded, a, a.batch);
+
+    const int frames = generator.framesFor(a.seconds);
+    std::printf("model %s%s: %.1f M transformer, %.1f M tokenizer, %.1f M text encoder parameters%s\n", dir.c_str(),
+                a.random ? " (random weights, default sizes)" : "",
+                static_cast<double>(model::parameterCount(*loaded->transformer())) / 1e6,
+                static_cast<double>(model::parameterCount(*loaded->tokenizer())) / 1e6,
+                static_cast<double>(model::parameterCount(*loaded->textEncoder())) / 1e6,
+                loaded->hasRefiner() ? ", with refiner" : "");
+    std::printf("%d frames (%.2f s), %d steps, guidance %g, %d threads, CPU; best of %d runs\n", frames,
+                frames / loaded->fps(), a.steps, a.guidance, a.threads, a.repeats);
+    std::printf("matmul 2048^2: %.1f GFLOP/s\n\n", rate / 1e9);
+    std::printf("%-18s %-30s %s\n", "", "one clip", ("per clip in a batch of " + std::to_string(a.batch)).c_str());
+    std::printf("%-18s %10s %9s %9s %12s %10s %10s\n", "stage", "ms", "GFLOP", "floor ms", "ms/clip", "GFLOP/clip", "floor ms");
+    const generate::GenerationTimings& t1 = one.timings;
+    const generate::GenerationTimings& tb = batch.timings;
+    printRow("text encoding", t1.textEncodingMs, one.flops.textEncoding, tb.textEncodingMs, batch.flops.textEncoding, a.batch, rate);
+    printRow("transformer steps", t1.transformerMs, one.flops.transformer, tb.transformerMs, batch.flops.transformer, a.batch, rate);
+    printRow("decoding", t1.decodingMs, one.flops.decoding, tb.decodingMs, batch.flops.decoding, a.batch, rate);
+    if (loaded->hasRefiner())
+        printRow("refinement", t1.refinementMs, one.flops.refinement, tb.refinementMs, batch.flops.refinement, a.batch, rate);
+    printRow("total", t1.totalMs(), one.flops.total(), tb.totalMs(), batch.flops.total(), a.batch, rate);
+    const double floor1 = one.flops.total() / rate * 1e3, floorB = batch.flops.total() / a.batch / rate * 1e3;
+    std::printf("%-18s %10.1fx %31.1fx\n", "latency / floor", t1.totalMs() / floor1, tb.totalMs() / a.batch / floorB);
+}
+
 }  // namespace
 
 void addBenchCommands(CLI::App& app) {
@@ -56,6 +212,22 @@ void addBenchCommands(CLI::App& app) {
     dataset->add_option("--out", out, "cache folder (overwritten)")->required();
     dataset->add_option("--loads", loads, "cache loads to time")->check(CLI::Range(1, 100));
     dataset->callback([] { benchDataset(root, out, loads); });
+
+    static GenerateBenchArgs g;
+    CLI::App* gen = bench->add_subcommand(
+        "generate", "Latency of one clip and per clip in a batch, by stage, beside this machine's compute floor");
+    auto* modelOption = gen->add_option("--model", g.model, "model directory (default: the shipped default model)");
+    gen->add_flag("--random", g.random, "a randomly initialised model of the default sizes (no training needed)")
+        ->excludes(modelOption);
+    gen->add_option("--skeleton", g.skeleton, "--random: the character, from a BVH (default: the default model's)")
+        ->check(CLI::ExistingFile);
+    gen->add_option("--seconds", g.seconds, "clip duration")->check(CLI::PositiveNumber);
+    gen->add_option("--steps", g.steps, "decoding steps")->check(CLI::Range(1, 1000));
+    gen->add_option("--cfg", g.guidance, "guidance scale");
+    gen->add_option("--batch", g.batch, "clips in the batch run")->check(CLI::Range(1, 64));
+    gen->add_option("--threads", g.threads, "CPU threads")->check(CLI::PositiveNumber);
+    gen->add_option("--repeats", g.repeats, "timed runs of each case (the fastest is shown)")->check(CLI::Range(1, 100));
+    gen->callback([] { benchGenerate(g); });
 }
 
 }  // namespace momask::cli

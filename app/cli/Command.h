@@ -8,5 +8,9 @@ namespace momask::cli {
 
 void addBvhCommands(CLI::App& app);
 void addDatasetCommands(CLI::App& app);
+void addTrainCommands(CLI::App& app);
+void addGenerateCommands(CLI::App& app);
+void addBenchCommands(CLI::App& app);
+void addEvalCommands(CLI::App& app);
 
 }  // namespace momask::cli

@@ -11,6 +11,10 @@ int main(int argc, char** argv) {
     app.set_help_all_flag("--help-all", "Print help for every command");
     momask::cli::addBvhCommands(app);
     momask::cli::addDatasetCommands(app);
+    momask::cli::addTrainCommands(app);
+    momask::cli::addGenerateCommands(app);
+    momask::cli::addBenchCommands(app);
+    momask::cli::addEvalCommands(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -50,7 +50,7 @@ torch::Tensor paddingMask(const torch::Tensor& lengths, int64_t steps) {
 
 void initXavierNormal(torch::nn::Module& module) {
     torch::NoGradGuard noGrad;
-    for (auto& m : module.modules(/*include_self=*/true)) {
+    for (auto& m : module.modules(/*include_self=*/false)) {   // callable from a constructor
         if (auto* conv = m->as<nn::Conv1d>()) {
             nn::init::xavier_normal_(conv->weight);
             if (conv->bias.defined()) nn::init::zeros_(conv->bias);

@@ -2,11 +2,13 @@
 // Strict reading of one JSON config object: every read names the field on error, and
 // rejectUnknown() refuses keys nobody read (a typo in a config must not pass silently).
 // Errors read "WHERE: field 'KEY': WHY".
+#include <filesystem>
 #include <set>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "engine/util/AtomicFile.h"
 #include "engine/util/Error.h"
 
 namespace momask::model {
@@ -57,5 +59,15 @@ private:
     std::string where_;
     std::set<std::string> used_;
 };
+
+// The JSON document in `path`; momask::Error naming the file when it cannot be read or parsed.
+inline nlohmann::json readJsonFile(const std::filesystem::path& path) {
+    const std::string text = readFileBytes(path);
+    try {
+        return nlohmann::json::parse(text);
+    } catch (const nlohmann::json::exception& e) {
+        throw errorAt(path.string(), 0, std::string("not valid JSON: ") + e.what());
+    }
+}
 
 }  // namespace momask::model

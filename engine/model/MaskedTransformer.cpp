@@ -198,12 +198,15 @@ torch::Tensor MaskedTransformerImpl::forward(const torch::Tensor& tokens, const 
 TrainingLoss MaskedTransformerImpl::trainingLoss(const torch::Tensor& tokens, const torch::Tensor& latentLengths,
                                                  const torch::Tensor& textFeatures, const torch::Tensor& textPadding,
                                                  torch::Generator& generator) {
-    checkTokens(tokens);
+    if (tokens.dim() != 2 || tokens.size(1) != config_.layout.totalSlots()) {
+        throw Error("tokens: expected int64 [B, " + std::to_string(config_.layout.totalSlots()) + "], got " + shapeOf(tokens));
+    }
     if (latentLengths.dim() != 1 || latentLengths.size(0) != tokens.size(0)) {
         throw Error("latent lengths: expected [" + std::to_string(tokens.size(0)) + "], got " + shapeOf(latentLengths));
     }
     const torch::Tensor valid = validSlotMask(config_.layout, latentLengths).to(tokens.device());
     const torch::Tensor targets = tokens.masked_fill(valid.logical_not(), config_.padId());
+    checkTokens(targets);
     if (targets.masked_select(valid).ge(config_.codebookSize).any().item<bool>()) {
         throw Error("tokens: a valid slot holds MASK or PAD instead of a code");
     }

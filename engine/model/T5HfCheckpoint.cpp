@@ -1,7 +1,6 @@
 #include "engine/model/T5HfCheckpoint.h"
 
-#include <fstream>
-
+#include "engine/model/JsonFields.h"
 #include "engine/model/TensorIO.h"
 #include "engine/util/Error.h"
 
@@ -16,15 +15,6 @@ std::filesystem::path requireFile(const std::filesystem::path& dir, const char* 
     return path;
 }
 
-nlohmann::json readJson(const std::filesystem::path& path) {
-    std::ifstream in(path);
-    try {
-        return nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception& e) {
-        throw errorAt(path.string(), 0, std::string("not valid JSON: ") + e.what());
-    }
-}
-
 }  // namespace
 
 T5HfCheckpoint loadT5HfCheckpoint(const std::filesystem::path& dir) {
@@ -32,7 +22,7 @@ T5HfCheckpoint loadT5HfCheckpoint(const std::filesystem::path& dir) {
     const std::filesystem::path weightsPath = requireFile(dir, "model.safetensors");
     const std::filesystem::path tokenizerPath = requireFile(dir, "spiece.model");
 
-    const T5Config config = T5Config::fromHfConfig(readJson(configPath), configPath.string());
+    const T5Config config = T5Config::fromHfConfig(readJsonFile(configPath), configPath.string());
     SentencePiece tokenizer = SentencePiece::load(tokenizerPath);
     if (tokenizer.vocabSize() > config.vocabSize)
         throw errorAt(tokenizerPath.string(), 0,

@@ -1,11 +1,11 @@
 #include "engine/model/TextEncoder.h"
 
-#include <fstream>
 #include <optional>
 
 #include "engine/model/JsonFields.h"
 #include "engine/model/T5HfCheckpoint.h"
 #include "engine/model/TensorIO.h"
+#include "engine/util/AtomicFile.h"
 #include "engine/util/Error.h"
 
 namespace momask::model {
@@ -74,15 +74,9 @@ std::shared_ptr<TextEncoderImpl> TextEncoderImpl::fromHfT5(const std::filesystem
 
 std::shared_ptr<TextEncoderImpl> TextEncoderImpl::load(const std::filesystem::path& modelDir) {
     const std::filesystem::path configPath = modelDir / kConfigFile;
-    std::ifstream in(configPath);
-    if (!in) throw errorAt(configPath.string(), 0, "missing (the text encoder's config)");
-    nlohmann::json json;
-    try {
-        json = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception& e) {
-        throw errorAt(configPath.string(), 0, std::string("not valid JSON: ") + e.what());
-    }
-    const TextEncoderConfig config = TextEncoderConfig::fromJson(json, configPath.string());
+    if (!std::filesystem::is_regular_file(configPath))
+        throw errorAt(configPath.string(), 0, "missing (the text encoder's config)");
+    const TextEncoderConfig config = TextEncoderConfig::fromJson(readJsonFile(configPath), configPath.string());
     auto encoder = std::make_shared<TextEncoderImpl>(config, SentencePiece::load(modelDir / kTokenizerFile));
     const std::filesystem::path weights = modelDir / kWeightsFile;
     if (!std::filesystem::is_regular_file(weights)) throw errorAt(weights.string(), 0, "missing (the text encoder's weights)");
@@ -93,18 +87,11 @@ std::shared_ptr<TextEncoderImpl> TextEncoderImpl::load(const std::filesystem::pa
 void TextEncoderImpl::save(const std::filesystem::path& modelDir) const {
     const std::filesystem::path tokenizerPath = modelDir / kTokenizerFile;
     const std::filesystem::path currentTokenizer = tokenizer_.sentencePiece().modelFile();
-    try {
-        std::filesystem::create_directories(modelDir);
-        if (!std::filesystem::exists(tokenizerPath) || !std::filesystem::equivalent(currentTokenizer, tokenizerPath))
-            std::filesystem::copy_file(currentTokenizer, tokenizerPath, std::filesystem::copy_options::overwrite_existing);
-    } catch (const std::filesystem::filesystem_error& e) {
-        throw errorAt(tokenizerPath.string(), 0, std::string("cannot write the tokenizer: ") + e.what());
-    }
+    std::error_code absent;   // a missing file is not the same file
+    if (!std::filesystem::equivalent(currentTokenizer, tokenizerPath, absent))
+        writeFileAtomically(tokenizerPath, readFileBytes(currentTokenizer));
     saveModule(*this, modelDir / kWeightsFile);
-    const std::filesystem::path configPath = modelDir / kConfigFile;
-    std::ofstream out(configPath);
-    out << config_.toJson().dump(2) << "\n";
-    if (!out.good()) throw errorAt(configPath.string(), 0, "cannot write");
+    writeFileAtomically(modelDir / kConfigFile, config_.toJson().dump(2) + "\n");
 }
 
 TextFeatures TextEncoderImpl::forward(const TextTokens& tokens) {

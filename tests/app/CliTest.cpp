@@ -17,7 +17,7 @@ struct CliRun {
     std::string out;   // stdout and stderr together
 };
 
-CliRun momask(const std::string& args) {
+CliRun runMomask(const std::string& args) {
     const std::string cmd = "'" MOMASK_CLI_EXE "' " + args + " 2>&1";
     CliRun r;
     FILE* pipe = popen(cmd.c_str(), "r");
@@ -39,7 +39,7 @@ int lines(const std::string& s) {
 
 TEST(Cli, HelpOnEveryCommand) {
     for (const std::string cmd : {"", "bvh", "bvh info", "bvh roundtrip", "dataset", "dataset build", "dataset captions"}) {
-        const CliRun r = momask(cmd + " --help");
+        const CliRun r = runMomask(cmd + " --help");
         EXPECT_EQ(r.exitCode, 0) << cmd;
         EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd << ": " << r.out;
     }
@@ -48,27 +48,27 @@ TEST(Cli, HelpOnEveryCommand) {
 TEST(Cli, BrokenBvhIsOneClearLine) {
     const auto dir = momask::test::scratchDir();
     std::ofstream(dir / "bad.bvh") << "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation\n";
-    const CliRun r = momask("bvh info '" + (dir / "bad.bvh").string() + "'");
+    const CliRun r = runMomask("bvh info '" + (dir / "bad.bvh").string() + "'");
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_EQ(lines(r.out), 1) << r.out;
     EXPECT_NE(r.out.find("bad.bvh:"), std::string::npos) << r.out;
 }
 
 TEST(Cli, MissingFileAndUnknownCommandFail) {
-    EXPECT_NE(momask("bvh info /nonexistent/file.bvh").exitCode, 0);
-    EXPECT_NE(momask("frobnicate").exitCode, 0);
+    EXPECT_NE(runMomask("bvh info /nonexistent/file.bvh").exitCode, 0);
+    EXPECT_NE(runMomask("frobnicate").exitCode, 0);
 }
 
 TEST(Cli, InfoAndRoundTripOfASyntheticTake) {
     const auto dir = momask::test::scratchDir();
     const auto character = momask::test::bandaiLikeCharacter();
     momask::motion::writeBvh(momask::test::walkingMotion(character, 120, 30.0f), dir / "walk.bvh");
-    const CliRun info = momask("bvh info '" + (dir / "walk.bvh").string() + "'");
+    const CliRun info = runMomask("bvh info '" + (dir / "walk.bvh").string() + "'");
     ASSERT_EQ(info.exitCode, 0) << info.out;
     EXPECT_NE(info.out.find("frames 120 at 30 fps"), std::string::npos) << info.out;
     EXPECT_NE(info.out.find("root 'Hips'"), std::string::npos) << info.out;
 
-    const CliRun rt = momask("bvh roundtrip '" + (dir / "walk.bvh").string() + "' '" + (dir / "out.bvh").string() + "'");
+    const CliRun rt = runMomask("bvh roundtrip '" + (dir / "walk.bvh").string() + "' '" + (dir / "out.bvh").string() + "'");
     ASSERT_EQ(rt.exitCode, 0) << rt.out;
     double maxCm = -1, meanCm = -1;
     const size_t at = rt.out.find("max ");
@@ -90,14 +90,14 @@ TEST(Cli, DatasetBuildAndCaptionsOnAPlainFolder) {
         momask::motion::writeBvh(momask::test::walkingMotion(character, 150, 30.0f), dir / "takes" / "mine" / (stem + ".bvh"));
         std::ofstream(dir / "takes" / "mine" / (stem + ".txt")) << "a person walks forward at an easy pace\nsomeone strolls ahead\n";
     }
-    const CliRun built = momask("dataset build --root '" + (dir / "takes").string() + "' --out '" + (dir / "ds").string() + "'");
+    const CliRun built = runMomask("dataset build --root '" + (dir / "takes").string() + "' --out '" + (dir / "ds").string() + "'");
     ASSERT_EQ(built.exitCode, 0) << built.out;
     EXPECT_NE(built.out.find("clips            6 (3 originals + 3 mirrored)"), std::string::npos) << built.out;
-    const CliRun again = momask("dataset build --root '" + (dir / "takes").string() + "' --out '" + (dir / "ds").string() + "'");
+    const CliRun again = runMomask("dataset build --root '" + (dir / "takes").string() + "' --out '" + (dir / "ds").string() + "'");
     EXPECT_NE(again.out.find("loaded from cache"), std::string::npos) << again.out;
 
-    const CliRun caps = momask("dataset captions mine/walk_1 --data '" + (dir / "ds").string() + "'");
+    const CliRun caps = runMomask("dataset captions mine/walk_1 --data '" + (dir / "ds").string() + "'");
     ASSERT_EQ(caps.exitCode, 0) << caps.out;
     EXPECT_NE(caps.out.find("[human] someone strolls ahead"), std::string::npos) << caps.out;
-    EXPECT_NE(momask("dataset captions nope --data '" + (dir / "ds").string() + "'").exitCode, 0);
+    EXPECT_NE(runMomask("dataset captions nope --data '" + (dir / "ds").string() + "'").exitCode, 0);
 }

@@ -43,6 +43,8 @@ void benchmark(model::FuseMode mode) {
     for (int64_t b = 0; b < batch; ++b) textLengths.push_back(20 + b % 21);
     const auto text = test::randomText(textLengths, textLength, config.textDim, 3);
 
+    std::fprintf(stderr, "[%s] %lld parameters, %d slots\n", model::fuseModeName(mode),
+                 static_cast<long long>(model::parameterCount(*transformer)), layout.totalSlots());
     torch::optim::AdamW optimizer(transformer->parameters(), torch::optim::AdamWOptions(2e-4).weight_decay(1e-5));
     transformer->train();
     const double trainMs = millisecondsPerRun(3, [&] {
@@ -53,6 +55,7 @@ void benchmark(model::FuseMode mode) {
         optimizer.step();
     });
 
+    std::fprintf(stderr, "  training step, batch %lld: %.0f ms\n", static_cast<long long>(batch), trainMs);
     transformer->eval();
     torch::InferenceMode inference;
     const torch::Tensor one = tokens.narrow(0, 0, 1);
@@ -63,17 +66,15 @@ void benchmark(model::FuseMode mode) {
     const double recomputedMs = millisecondsPerRun(
         20, [&] { transformer->guidedLogits(one, transformer->encodeGuidedText(oneFeatures, onePadding), 4.0); });
 
+    std::fprintf(stderr, "  guided forward 1 x %d: %.1f ms cached text, %.1f ms recomputing the text\n",
+                 layout.totalSlots(), cachedMs, recomputedMs);
     generate::DecodeOptions options;  // 16 steps, guidance 4
     generate::MaskedDecoder decoder(transformer, options);
     generate::DecodeRequest request{oneFeatures, onePadding, torch::tensor({layout.maxLatent}, torch::kInt64), {}, {}};
     const double decodeMs = millisecondsPerRun(3, [&] { decoder.decode(request); });
+    std::fprintf(stderr, "  decode 1 prompt, %d steps, s = %.0f: %.0f ms\n", options.steps, options.guidanceScale,
+                 decodeMs);
 
-    std::printf("[%s] %lld parameters, %d slots\n", model::fuseModeName(mode),
-                static_cast<long long>(model::parameterCount(*transformer)), layout.totalSlots());
-    std::printf("  training step, batch %lld: %.0f ms\n", static_cast<long long>(batch), trainMs);
-    std::printf("  guided forward 1 x %d: %.1f ms cached text, %.1f ms recomputing the text\n", layout.totalSlots(),
-                cachedMs, recomputedMs);
-    std::printf("  decode 1 prompt, %d steps, s = %.0f: %.0f ms\n", options.steps, options.guidanceScale, decodeMs);
 }
 
 }  // namespace

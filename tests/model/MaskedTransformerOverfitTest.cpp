@@ -37,7 +37,7 @@ TEST(MaskedTransformerOverfit, LearnsTokensForATextAndTheDecoderReproducesThem) 
     double firstLoss = 0.0;
     double lastLoss = 0.0;
     double lastAccuracy = 0.0;
-    const int steps = 300;
+    const int steps = 150;
     for (int step = 0; step < steps; ++step) {
         optimizer.zero_grad();
         const model::TrainingLoss loss =

@@ -79,6 +79,23 @@ TEST_P(MaskedTransformerModes, SlotsDoNotAttendToPadSlots) {
         torch::allclose(model->forward(shortTokens, text.features, text.padding).index({valid}), a, 1e-5, 1e-5));
 }
 
+TEST_P(MaskedTransformerModes, ShortBatchesSkipUnoccupiedSlotsWithoutChangingLogits) {
+    torch::manual_seed(23);
+    MaskedTransformer model(tinyTransformerConfig(GetParam()));
+    model->eval();
+    const TransformerConfig& config = model->config();
+    const auto text = randomText({4, 6}, 6, config.textDim, 24);
+    const torch::Tensor lengths = torch::tensor({3, 8}, torch::kInt64);
+    const torch::Tensor tokens = randomTokens(config, lengths, 25);
+    const torch::Tensor shortValid = validSlotMask(config.layout, lengths.narrow(0, 0, 1));
+    torch::NoGradGuard noGrad;
+    // Alone, the short sample occupies 1 + 3 of 12 slots; batched with a full-length one, all 12.
+    const torch::Tensor alone =
+        model->forward(tokens.narrow(0, 0, 1), text.features.narrow(0, 0, 1), text.padding.narrow(0, 0, 1));
+    const torch::Tensor batched = model->forward(tokens, text.features, text.padding).narrow(0, 0, 1);
+    EXPECT_TRUE(torch::allclose(alone.index({shortValid}), batched.index({shortValid}), 1e-5, 1e-5));
+}
+
 INSTANTIATE_TEST_SUITE_P(BothFuseModes, MaskedTransformerModes,
                          ::testing::Values(FuseMode::CrossAttention, FuseMode::InContext),
                          [](const auto& mode) { return std::string(fuseModeName(mode.param)); });

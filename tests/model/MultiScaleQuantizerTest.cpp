@@ -110,7 +110,9 @@ TEST(MultiScaleQuantizer, FirstTrainingCallInitialisesTheCodebookFromTheBatch) {
     EXPECT_TRUE(q->initialised());
     // Every code is a distinct coarse-scale residual vector (pair mean) of the first batch.
     const auto pooled = torch::avg_pool1d(x, 2, 2).permute({0, 2, 1}).reshape({-1, 4});
-    EXPECT_LT(std::get<0>(torch::cdist(q->codebook(), pooled).min(1)).max().item<float>(), 1e-4f);
+    // (in double: float cdist goes through a matrix product and is only good to ~5e-4 here)
+    const auto nearest = std::get<0>(torch::cdist(q->codebook().to(torch::kDouble), pooled.to(torch::kDouble)).min(1));
+    EXPECT_LT(nearest.max().item<double>(), 1e-5);
     const auto pairwise = torch::cdist(q->codebook(), q->codebook()) + torch::eye(8) * 1e3;
     EXPECT_GT(pairwise.min().item<float>(), 1e-4f) << "drawn without replacement";
 }

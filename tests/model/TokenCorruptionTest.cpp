@@ -116,6 +116,11 @@ TEST(TokenCorruption, TrainingLossIsOverTheMaskSetOnly) {
     const TrainingLoss withGarbage = model->trainingLoss(codes, lengths, text.features, text.padding, g1);
     const TrainingLoss clean = model->trainingLoss(padded, lengths, text.features, text.padding, g2);
     EXPECT_FLOAT_EQ(withGarbage.loss.item<float>(), clean.loss.item<float>());
+    // ... including the tokenizer's "no token" -1 past the valid length (MotionTokenizer::encode).
+    torch::Generator g4 = at::detail::createCPUGenerator(13);
+    const TrainingLoss unfilled =
+        model->trainingLoss(codes.masked_fill(valid.logical_not(), -1), lengths, text.features, text.padding, g4);
+    EXPECT_FLOAT_EQ(unfilled.loss.item<float>(), clean.loss.item<float>());
     // The loss counts exactly the mask set of the corruption drawn from the same generator state.
     const CorruptedTokens c = corruptTokens(padded, valid, 16, model->config().corruption, g3);
     EXPECT_EQ(clean.maskedSlots, c.maskSet.sum().item<int64_t>());

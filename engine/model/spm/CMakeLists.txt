@@ -5,7 +5,9 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SPM REQUIRED IMPORTED_TARGET sentencepiece)
 
-add_library(momask_spm MODULE SentencePieceModule.cpp)
+# AtomicFile.cpp (torch-free, standalone) is compiled in to write trained models.
+add_library(momask_spm MODULE SentencePieceModule.cpp ${PROJECT_SOURCE_DIR}/engine/util/AtomicFile.cpp)
+target_include_directories(momask_spm PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(momask_spm PRIVATE PkgConfig::SPM momask_warnings)
 set_target_properties(momask_spm PROPERTIES
   PREFIX ""

@@ -3,16 +3,16 @@
 #include "SentencePieceApi.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <cstring>
 #include <exception>
-#include <fstream>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
 #include <sentencepiece_processor.h>
 #include <sentencepiece_trainer.h>
+
+#include "engine/util/AtomicFile.h"
 
 struct MomaskSpm {
     sentencepiece::SentencePieceProcessor processor;
@@ -58,24 +58,6 @@ private:
     size_t index_ = 0;
     std::string current_;
 };
-
-bool writeFile(const std::string& path, const std::string& bytes, std::string& message) {
-    const std::string temporary = path + ".tmp";
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-        if (!out.good()) {
-            message = path + ": cannot write";
-            return false;
-        }
-    }
-    if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-        std::remove(temporary.c_str());
-        message = path + ": cannot write";
-        return false;
-    }
-    return true;
-}
 
 }  // namespace
 
@@ -180,11 +162,7 @@ int32_t momask_spm_train(const char* const* sentences, const size_t* lengths, si
             setError(error, error_capacity, status.ToString());
             return -1;
         }
-        std::string message;
-        if (!writeFile(model_path, model, message)) {
-            setError(error, error_capacity, message);
-            return -1;
-        }
+        momask::writeFileAtomically(model_path, model);
         return 0;
     } catch (const std::exception& e) {
         setError(error, error_capacity, e.what());

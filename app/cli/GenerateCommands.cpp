@@ -1,0 +1,124 @@
+// momask generate "PROMPT" --seconds S [--seed N] [--steps K] [--cfg G] [--batch B] [--model DIR]
+//                 [--device cpu|cuda] [--threads T] [--temperature X] [--top-k-ratio R] [--no-refine] -o OUT.bvh
+// Prints each decoding step's per-scale progress; --batch B writes OUT_0.bvh .. OUT_{B-1}.bvh.
+// Ctrl-C stops after the current step and writes nothing.
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <torch/torch.h>
+
+#include "app/cli/Command.h"
+#include "engine/generate/Generator.h"
+#include "engine/motion/Bvh.h"
+#include "engine/util/BlasCheck.h"
+#include "engine/util/Error.h"
+
+namespace momask::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::atomic<bool> interrupted{false};
+
+extern "C" void onGenerateInterrupt(int) {
+    interrupted = true;
+    std::signal(SIGINT, SIG_DFL);
+}
+
+struct GenerateArgs {
+    std::string prompt, out, model, device = "cpu";
+    double seconds = 0.0;
+    int batch = 1, threads = 0;
+    bool noRefine = false;
+    generate::DecodeOptions decoding;
+};
+
+// OUT.bvh for one motion; OUT_i.bvh for each of a batch.
+fs::path outputPath(const fs::path& out, int index, int count) {
+    if (count == 1) return out;
+    return out.parent_path() / (out.stem().string() + "_" + std::to_string(index) + out.extension().string());
+}
+
+void printStep(const generate::GenerationProgress& p) {
+    std::printf("step %d/%d", p.step + 1, p.steps);
+    const size_t scales = p.prompts.empty() ? 0 : p.prompts.front().scaleFraction.size();
+    for (size_t s = 0; s < scales; ++s) {
+        double sum = 0.0;   // mean over the batch
+        for (const generate::PromptProgress& prompt : p.prompts) sum += prompt.scaleFraction[s];
+        std::printf("  scale%zu %3.0f%%", s, 100.0 * sum / static_cast<double>(p.prompts.size()));
+    }
+    std::printf("\n");
+    std::fflush(stdout);
+}
+
+void run(const GenerateArgs& a) {
+    warnIfReferenceBlas();
+    if (a.threads > 0) torch::set_num_threads(a.threads);
+    const fs::path modelDir = a.model.empty() ? model::defaultModelDirectory(model::executableDirectory()) : fs::path(a.model);
+    auto loaded = std::make_shared<model::MotionModel>(
+        model::MotionModel::load(modelDir, model::inferenceDeviceFromName(a.device, "--device")));
+    generate::Generator generator(loaded);
+
+    generate::GenerationRequest request;
+    request.prompts = {a.prompt};
+    request.seconds = a.seconds;
+    request.options.decoding = a.decoding;
+    request.options.samplesPerPrompt = a.batch;
+    request.options.refine = !a.noRefine;
+    const int frames = generator.framesFor(a.seconds);
+    std::printf("%s: %d frames (%.2f s at %g fps), %d step%s, guidance %g, seed %llu%s\n", modelDir.c_str(), frames,
+                frames / loaded->fps(), static_cast<double>(loaded->fps()), a.decoding.steps, a.decoding.steps == 1 ? "" : "s",
+                a.decoding.guidanceScale, static_cast<unsigned long long>(a.decoding.seed),
+                a.batch > 1 ? (", batch " + std::to_string(a.batch)).c_str() : "");
+
+    interrupted = false;
+    std::signal(SIGINT, onGenerateInterrupt);
+    const generate::GenerationResult result = generator.generate(
+        request, [](std::shared_ptr<const generate::GenerationProgress> p) { printStep(*p); }, &interrupted);
+    std::signal(SIGINT, SIG_DFL);
+    if (result.status == generate::DecodeStatus::Cancelled)
+        throw Error("cancelled after step " + std::to_string(result.stepsCompleted) + "/" + std::to_string(a.decoding.steps) +
+                    "; nothing written");
+
+    for (const generate::GeneratedMotion& g : result.motions) {
+        const fs::path path = outputPath(a.out, g.sample, a.batch);
+        motion::writeBvh(g.motion, path);
+        std::printf("wrote %s\n", path.c_str());
+    }
+    const generate::GenerationTimings& t = result.timings;
+    std::printf("time: text %.0f ms, transformer %.0f ms, decoding %.0f ms, refinement %s, total %.0f ms\n", t.textEncodingMs,
+                t.transformerMs, t.decodingMs,
+                result.refined ? (std::to_string(static_cast<int>(t.refinementMs + 0.5)) + " ms").c_str()
+                               : (loaded->hasRefiner() ? "off" : "none (the model has no refiner)"),
+                t.totalMs());
+}
+
+}  // namespace
+
+void addGenerateCommands(CLI::App& app) {
+    static GenerateArgs a;
+    CLI::App* cmd = app.add_subcommand("generate", "Text to motion: generate BVH clips with a model directory");
+    cmd->add_option("prompt", a.prompt, "what the character does, in words")->required();
+    cmd->add_option("--seconds", a.seconds, "duration (rounded to the model's frame unit, at most its maximum)")
+        ->required()
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("-o,--out", a.out, "output BVH (with --batch B: OUT_0.bvh .. OUT_{B-1}.bvh)")->required();
+    cmd->add_option("--model", a.model, "model directory (default: the shipped assets/models/default)");
+    cmd->add_option("--device", a.device, "cpu or cuda")->check(CLI::IsMember({"cpu", "cuda"}));
+    cmd->add_option("--seed", a.decoding.seed, "random seed (same seed, same motion)");
+    cmd->add_option("--steps", a.decoding.steps, "decoding steps L")->check(CLI::Range(1, 1000));
+    cmd->add_option("--cfg", a.decoding.guidanceScale, "classifier-free guidance scale (1 = conditional only)");
+    cmd->add_option("--temperature", a.decoding.temperature, "sampling temperature (> 0)")->check(CLI::PositiveNumber);
+    cmd->add_option("--top-k-ratio", a.decoding.topKRatio, "drop this fraction of the least likely codes, in [0, 1)")
+        ->check(CLI::Range(0.0, 0.999));
+    cmd->add_option("--batch", a.batch, "motions to generate at once from the prompt")->check(CLI::Range(1, 256));
+    cmd->add_option("--threads", a.threads, "CPU threads (default: torch's)")->check(CLI::PositiveNumber);
+    cmd->add_flag("--no-refine", a.noRefine, "skip the root refiner");
+    cmd->callback([] { run(a); });
+}
+
+}  // namespace momask::cli

@@ -1,0 +1,105 @@
+// momask train tokenizer|transformer|refiner --data DIR --model DIR [--steps N] [--batch B] [--minutes M]
+//              [--resume] [--threads T] [--config JSON|FILE] [--t5 DIR]
+// Ctrl-C stops cleanly after the current step with a checkpoint (a second Ctrl-C kills).
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <string>
+
+#include "app/cli/Command.h"
+#include "engine/train/TrainingStage.h"
+#include "engine/util/AtomicFile.h"
+#include "engine/util/Error.h"
+
+namespace momask::cli {
+namespace {
+
+std::atomic<bool> interrupted{false};
+
+void onInterrupt(int) {
+    interrupted = true;
+    std::signal(SIGINT, SIG_DFL);
+}
+
+struct TrainArgs {
+    std::string data, model, config, t5;
+    int64_t steps = 0;
+    int batch = 0, threads = 0;
+    double minutes = 0.0;
+    bool resume = false;
+};
+
+nlohmann::json parseOverrides(const std::string& text) {
+    if (text.empty()) return nlohmann::json::object();
+    const size_t first = text.find_first_not_of(" \t\r\n");
+    const bool inlineJson = first != std::string::npos && text[first] == '{';
+    const std::string source = inlineJson ? "--config" : text;
+    try {
+        return nlohmann::json::parse(inlineJson ? text : readFileBytes(text));
+    } catch (const nlohmann::json::exception& e) {
+        throw Error(source + ": not valid JSON (" + e.what() + ")");
+    }
+}
+
+void run(train::Stage stage, const TrainArgs& a) {
+    train::StageRequest request;
+    request.data = a.data;
+    request.model = a.model;
+    request.overrides = parseOverrides(a.config);
+    if (a.steps > 0) request.steps = a.steps;
+    if (a.batch > 0) request.batchSize = a.batch;
+    if (a.minutes > 0) request.minutes = a.minutes;
+    if (a.threads > 0) request.threads = a.threads;
+    request.resume = a.resume;
+    request.hfT5 = a.t5;
+    request.cancel = &interrupted;
+    std::signal(SIGINT, onInterrupt);
+    const train::StageReport report = train::runStage(stage, request);
+    std::signal(SIGINT, SIG_DFL);
+
+    const train::TrainingResult& r = report.result;
+    std::printf("%s: %s at step %lld/%lld in %s (data ready in %.1f s)\n", train::stageName(stage), train::stopReasonName(r.reason),
+                static_cast<long long>(r.step), static_cast<long long>(report.options.steps),
+                train::formatDuration(r.seconds).c_str(), report.prepareSeconds);
+    std::printf("parameters       %.2f M\n", static_cast<double>(report.parameters) / 1e6);
+    std::printf("train clips      %lld (%.2f h; %lld dropped, shorter than %d frames), val clips %lld\n",
+                static_cast<long long>(report.trainClips), report.trainHours, static_cast<long long>(report.droppedClips),
+                report.options.minFrames, static_cast<long long>(report.valClips));
+    std::printf("best val loss    %.4f (last %.4f)\n", r.bestValLoss, r.valLoss);
+    for (const auto& file : report.written) std::printf("wrote            %s\n", file.c_str());
+    std::printf("checkpoints      %s\n", r.latest.parent_path().c_str());
+}
+
+void addStage(CLI::App* group, train::Stage stage, const std::string& description, const std::string& sections) {
+    static TrainArgs args[3];
+    TrainArgs& a = args[static_cast<int>(stage)];
+    CLI::App* cmd = group->add_subcommand(train::stageName(stage), description);
+    cmd->add_option("--data", a.data, "dataset folder (the --out of `momask dataset build`) or a folder of takes")->required();
+    cmd->add_option("--model", a.model, "model directory to train into (created when needed)")->required();
+    cmd->add_option("--steps", a.steps, "optimiser steps in all (default: the stage's, see --config)")->check(CLI::PositiveNumber);
+    cmd->add_option("--batch", a.batch, "clips per batch")->check(CLI::PositiveNumber);
+    cmd->add_option("--minutes", a.minutes, "time budget: stop cleanly with a checkpoint after M minutes")->check(CLI::PositiveNumber);
+    cmd->add_flag("--resume", a.resume, "continue from MODEL/training/STAGE/latest exactly where it stopped");
+    cmd->add_option("--threads", a.threads, "CPU threads for torch (default 2)")->check(CLI::PositiveNumber);
+    cmd->add_option("--config", a.config, "JSON overrides, inline or a file, merged onto the defaults: " + sections);
+    if (stage == train::Stage::Transformer)
+        cmd->add_option("--t5", a.t5, "a Hugging Face T5 v1.1 folder to use frozen instead of training our text encoder")
+            ->check(CLI::ExistingDirectory);
+    cmd->callback([stage, &a] { run(stage, a); });
+}
+
+}  // namespace
+
+void addTrainCommands(CLI::App& app) {
+    CLI::App* group = app.add_subcommand("train", "Train the parts of a model directory (tokenizer first, then transformer; refiner any time)");
+    group->require_subcommand(1);
+    addStage(group, train::Stage::Tokenizer,
+             "Train the motion tokenizer (and the caption tokenizer and feature stats when the model has none)",
+             "{\"training\": {...}, \"tokenizer\": {...}, \"text_tokenizer\": {\"vocab_size\": N}}");
+    addStage(group, train::Stage::Transformer, "Train the masked transformer and its text encoder on the trained tokenizer",
+             "{\"training\": {...}, \"transformer\": {...}, \"text_encoder\": {...}}");
+    addStage(group, train::Stage::Refiner, "Train the root refiner (root velocity from the body's motion)",
+             "{\"training\": {...}, \"refiner\": {...}}");
+}
+
+}  // namespace momask::cli

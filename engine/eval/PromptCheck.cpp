@@ -1,0 +1,181 @@
+#include "engine/eval/PromptCheck.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/model/JsonFields.h"
+#include "engine/util/AtomicFile.h"
+#include "engine/util/Error.h"
+
+namespace momask::eval {
+
+namespace {
+
+using data::Direction;
+
+std::string format(const char* pattern, double value) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, pattern, value);
+    return buffer;
+}
+
+Side sideFromName(model::JsonFields& fields, const std::string& key) {
+    const std::string name = fields.get<std::string>(key);
+    if (name == "left") return Side::Left;
+    if (name == "right") return Side::Right;
+    if (name == "both") return Side::Both;
+    if (name == "none") return Side::None;
+    throw fields.error(key, "expected left, right, both or none, got '" + name + "'");
+}
+
+Direction directionFromName(model::JsonFields& fields, const std::string& key, bool allowNone) {
+    const std::string name = fields.get<std::string>(key);
+    if (name == "forward") return Direction::Forward;
+    if (name == "backward") return Direction::Backward;
+    if (name == "left") return Direction::Left;
+    if (name == "right") return Direction::Right;
+    if (allowNone && name == "none") return Direction::None;
+    throw fields.error(key, std::string("expected forward, backward, left") + (allowNone ? ", right or none" : " or right") +
+                                ", got '" + name + "'");
+}
+
+template <typename T>
+std::optional<T> optional(model::JsonFields& fields, const std::string& key) {
+    if (!fields.has(key)) return std::nullopt;
+    return fields.get<T>(key);
+}
+
+PromptExpectation parseExpectation(const nlohmann::json& json, const std::string& where) {
+    model::JsonFields fields(json, where);
+    PromptExpectation e;
+    e.moves = optional<bool>(fields, "moves");
+    if (fields.has("direction")) e.direction = directionFromName(fields, "direction", false);
+    if (fields.has("turn")) {
+        e.turn = directionFromName(fields, "turn", true);
+        if (*e.turn == Direction::Forward || *e.turn == Direction::Backward)
+            throw fields.error("turn", "expected left, right or none");
+    }
+    e.minSpeedMetersPerSecond = optional<float>(fields, "min_speed_mps");
+    e.maxSpeedMetersPerSecond = optional<float>(fields, "max_speed_mps");
+    if (fields.has("hand_up")) e.handUp = sideFromName(fields, "hand_up");
+    if (fields.has("waves")) e.waves = sideFromName(fields, "waves");
+    e.minBowDegrees = optional<float>(fields, "min_bow_deg");
+    fields.rejectUnknown();
+    return e;
+}
+
+// The sectors a coarse direction accepts: itself and its two diagonal neighbours.
+bool within(Direction measured, Direction coarse) {
+    switch (coarse) {
+        case Direction::Forward:
+            return measured == Direction::Forward || measured == Direction::ForwardLeft || measured == Direction::ForwardRight;
+        case Direction::Backward:
+            return measured == Direction::Backward || measured == Direction::BackwardLeft ||
+                   measured == Direction::BackwardRight;
+        case Direction::Left:
+            return measured == Direction::Left || measured == Direction::ForwardLeft || measured == Direction::BackwardLeft;
+        case Direction::Right:
+            return measured == Direction::Right || measured == Direction::ForwardRight ||
+                   measured == Direction::BackwardRight;
+        default: return measured == coarse;
+    }
+}
+
+Side sideOf(bool left, bool right) {
+    if (left && right) return Side::Both;
+    if (left) return Side::Left;
+    return right ? Side::Right : Side::None;
+}
+
+}  // namespace
+
+std::string sideName(Side side) {
+    switch (side) {
+        case Side::Left: return "left";
+        case Side::Right: return "right";
+        case Side::Both: return "both";
+        case Side::None: return "none";
+    }
+    return "?";
+}
+
+bool CheckVerdict::pass() const {
+    for (const CriterionResult& c : criteria)
+        if (!c.pass) return false;
+    return true;
+}
+
+std::vector<PromptCheck> parsePromptChecks(const std::string& jsonText, const std::string& source) {
+    nlohmann::json json;
+    try {
+        json = nlohmann::json::parse(jsonText);
+    } catch (const nlohmann::json::exception& e) {
+        throw errorAt(source, 0, std::string("not valid JSON: ") + e.what());
+    }
+    if (!json.is_array() || json.empty()) throw errorAt(source, 0, "expected a non-empty JSON array of prompt checks");
+    std::vector<PromptCheck> checks;
+    for (size_t i = 0; i < json.size(); ++i) {
+        const std::string where = source + ": entry " + std::to_string(i + 1);
+        model::JsonFields fields(json[i], where);
+        PromptCheck check;
+        check.prompt = fields.get<std::string>("prompt");
+        if (check.prompt.empty()) throw fields.error("prompt", "empty");
+        check.seconds = fields.get<float>("seconds");
+        if (!(check.seconds > 0.0f) || !std::isfinite(check.seconds))
+            throw fields.error("seconds", "must be a positive number of seconds");
+        check.expect = parseExpectation(fields.get<nlohmann::json>("expect"), where + ": expect");
+        fields.rejectUnknown();
+        checks.push_back(std::move(check));
+    }
+    return checks;
+}
+
+std::vector<PromptCheck> readPromptChecks(const std::filesystem::path& path) {
+    return parsePromptChecks(readFileBytes(path), path.string());
+}
+
+CheckVerdict checkMotion(const data::MotionFacts& facts, const PromptExpectation& expect) {
+    CheckVerdict verdict;
+    auto add = [&](std::string name, std::string expected, std::string measured, bool pass) {
+        verdict.criteria.push_back({std::move(name), std::move(expected), std::move(measured), pass});
+    };
+    if (expect.moves)
+        add("moves", *expect.moves ? "yes" : "no",
+            (facts.locomotes ? "yes (" : "no (") + format("%.1f m path)", facts.pathLengthCm / 100.0), facts.locomotes == *expect.moves);
+    if (expect.direction)
+        add("direction", data::directionName(*expect.direction),
+            data::directionName(facts.displacementDirection) + format(" (%.1f m)", facts.netDisplacementCm / 100.0),
+            within(facts.displacementDirection, *expect.direction));
+    if (expect.turn)
+        add("turn", data::directionName(*expect.turn),
+            data::directionName(facts.turn) + format(" (%+.0f deg)", facts.headingChangeDegrees), facts.turn == *expect.turn);
+    const float speed = facts.meanSpeedMetersPerSecond();
+    if (expect.minSpeedMetersPerSecond)
+        add("min_speed_mps", format(">= %.2f m/s", *expect.minSpeedMetersPerSecond), format("%.2f m/s", speed),
+            speed >= *expect.minSpeedMetersPerSecond);
+    if (expect.maxSpeedMetersPerSecond)
+        add("max_speed_mps", format("<= %.2f m/s", *expect.maxSpeedMetersPerSecond), format("%.2f m/s", speed),
+            speed <= *expect.maxSpeedMetersPerSecond);
+    if (expect.handUp) {
+        const Side up = sideOf(facts.leftHand.aboveShoulder, facts.rightHand.aboveShoulder);
+        add("hand_up", sideName(*expect.handUp),
+            sideName(up) + format(" (left %+.0f cm", facts.leftHand.peakAboveShoulderCm) +
+                format(", right %+.0f cm)", facts.rightHand.peakAboveShoulderCm),
+            up == *expect.handUp);
+    }
+    if (expect.waves) {
+        const Side waving = sideOf(facts.leftHand.waves, facts.rightHand.waves);
+        add("waves", sideName(*expect.waves),
+            sideName(waving) + format(" (reversals left %.0f", static_cast<double>(facts.leftHand.waveReversals)) +
+                format(", right %.0f)", static_cast<double>(facts.rightHand.waveReversals)),
+            waving == *expect.waves);
+    }
+    if (expect.minBowDegrees)
+        add("min_bow_deg", format(">= %.0f deg", *expect.minBowDegrees), format("%.0f deg", facts.peakForwardLeanDegrees),
+            facts.peakForwardLeanDegrees >= *expect.minBowDegrees);
+    return verdict;
+}
+
+}  // namespace momask::eval

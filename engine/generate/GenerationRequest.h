@@ -1,0 +1,51 @@
+#pragma once
+// What Generator::generate is asked for and what it gives back: plain values that can be handed
+// between threads.
+#include <string>
+#include <vector>
+
+#include "engine/generate/MaskedDecoder.h"
+#include "engine/motion/Motion.h"
+
+namespace momask::generate {
+
+struct GenerationOptions {
+    DecodeOptions decoding;     // steps L (16), guidance scale (4), temperature, top-k ratio, seed (spec §4)
+    int samplesPerPrompt = 1;   // motions per prompt, all decoded in the same batch (>= 1)
+    bool refine = true;         // apply the model's root refiner when it has one (spec §4.4)
+
+    void validate() const;      // throws momask::Error naming the option
+};
+
+struct GenerationRequest {
+    std::vector<std::string> prompts;   // B >= 1 non-empty texts, decoded together in one batch
+    double seconds = 0.0;               // duration of every motion, > 0; see Generator::framesFor
+    GenerationOptions options;
+};
+
+// Wall-clock milliseconds of each stage of one generate() call.
+struct GenerationTimings {
+    double textEncodingMs = 0.0;   // caption tokenizer + text encoder
+    double transformerMs = 0.0;    // masked decoding: text keys/values + every step (both CFG branches)
+    double decodingMs = 0.0;       // motion tokenizer decode + de-normalisation + FeatureCodec decode
+    double refinementMs = 0.0;     // re-extracting features + root refiner + decoding again (0 without)
+
+    double totalMs() const { return textEncodingMs + transformerMs + decodingMs + refinementMs; }
+};
+
+struct GeneratedMotion {
+    int prompt = 0;   // index into GenerationRequest::prompts
+    int sample = 0;   // 0 .. samplesPerPrompt - 1
+    motion::Motion motion;   // on the model skeleton at the model fps, canonical placement
+};
+
+struct GenerationResult {
+    DecodeStatus status = DecodeStatus::Completed;
+    int stepsCompleted = 0;
+    int frames = 0;                        // frames of every motion
+    bool refined = false;                  // the root refiner was applied
+    std::vector<GeneratedMotion> motions;  // prompt-major (p0 s0, p0 s1, ..., p1 s0, ...); empty when cancelled
+    GenerationTimings timings;
+};
+
+}  // namespace momask::generate

@@ -1,0 +1,42 @@
+#pragma once
+// Text to motion with a loaded model (ARCHITECTURE "The way data flows"):
+//   prompts -> TextEncoder (once per distinct prompt) -> MaskedDecoder (L steps, CFG; one batch of
+//   prompts x samplesPerPrompt) -> MotionTokenizer::decode -> de-normalise (FeatureStats) ->
+//   FeatureCodec::decode (canonical placement: root starts at XZ = 0 facing +Z, floor at y = 0)
+//   -> optional root refiner (spec §4.4: re-extract features from the decoded motion, normalise,
+//   replace the root XZ velocity dims 1-2 with the refiner's prediction, de-normalise, decode again).
+//
+// Runs on the calling thread (the app's worker); holds no global state. Progress: onStep gets an
+// immutable GenerationProgress after every decoding step (per-scale fixed fractions and tokens of
+// every motion of the batch, in GenerationResult::motions order). Cancellation: `cancel` is read
+// before every step and between stages; a cancelled call returns status Cancelled and no motions.
+// Reproducible: the same request (prompts, seconds, options, seed) gives the same motions.
+// One generate() at a time per MotionModel (its modules are shared).
+#include <atomic>
+#include <memory>
+
+#include "engine/generate/GenerationRequest.h"
+#include "engine/generate/MaskedDecoder.h"
+#include "engine/model/MotionModel.h"
+
+namespace momask::generate {
+
+class Generator {
+public:
+    explicit Generator(std::shared_ptr<model::MotionModel> model);
+
+    const model::MotionModel& model() const { return *model_; }
+
+    // Frames for a duration: seconds * fps rounded to the nearest multiple of the model's frame unit,
+    // clamped to [frame unit, max frames]. Throws momask::Error unless seconds is finite and > 0.
+    int framesFor(double seconds) const;
+
+    // Throws momask::Error for an empty prompt list, an empty prompt or invalid options.
+    GenerationResult generate(const GenerationRequest& request, const ProgressCallback& onStep = {},
+                              const std::atomic<bool>* cancel = nullptr);
+
+private:
+    std::shared_ptr<model::MotionModel> model_;
+};
+
+}  // namespace momask::generate

@@ -1,0 +1,324 @@
+#include "engine/train/TrainingStage.h"
+
+#include <chrono>
+#include <cstdarg>
+#include <memory>
+#include <set>
+
+#include "engine/data/DatasetBuilder.h"
+#include "engine/data/DatasetCache.h"
+#include "engine/features/FeatureCodec.h"
+#include "engine/features/FeatureStats.h"
+#include "engine/model/JsonFields.h"
+#include "engine/model/MaskedTransformer.h"
+#include "engine/model/ModelDirectory.h"
+#include "engine/model/TensorIO.h"
+#include "engine/model/TextTokenizer.h"
+#include "engine/train/Checkpoint.h"
+#include "engine/train/FeatureClips.h"
+#include "engine/train/RootRefinerTrainer.h"
+#include "engine/train/TokenizerTrainer.h"
+#include "engine/train/TransformerTrainer.h"
+#include "engine/util/Error.h"
+
+namespace momask::train {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+constexpr int kDefaultTextVocabulary = 1000;
+
+void note(std::FILE* console, const char* format, ...) __attribute__((format(printf, 2, 3)));
+void note(std::FILE* console, const char* format, ...) {
+    if (!console) return;
+    va_list args;
+    va_start(args, format);
+    std::vfprintf(console, format, args);
+    va_end(args);
+    std::fputc('\n', console);
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+data::Dataset loadDataset(const fs::path& path, const fs::path& cacheDir, std::FILE* console) {
+    if (fs::is_regular_file(path / "dataset.bin")) return data::readDatasetCache(path / "dataset.bin");
+    if (!fs::is_directory(path))
+        throw Error(path.string() + ": neither a dataset folder (with dataset.bin) nor a folder of takes");
+    data::DatasetBuildOptions options;
+    options.root = path;
+    options.cacheDir = cacheDir;
+    int shown = -1;
+    const data::LoadedDataset loaded = data::DatasetBuilder(options).load([&](int done, int total) {
+        const int percent = total > 0 ? done * 10 / total * 10 : 100;
+        if (percent != shown) note(console, "  reading takes: %d%%", shown = percent);
+    });
+    note(console, "dataset %s %s", loaded.origin == data::DatasetOrigin::Cache ? "loaded from" : "built and cached in",
+         cacheDir.c_str());
+    return loaded.dataset;
+}
+
+void checkSections(const json& overrides, const std::set<std::string>& known, Stage stage) {
+    if (!overrides.is_object()) throw Error("--config: expected a JSON object");
+    for (const auto& item : overrides.items()) {
+        if (known.count(item.key())) continue;
+        std::string list;
+        for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+        throw Error("--config: unknown section '" + item.key() + "' for the " + stageName(stage) + " stage (known: " + list + ")");
+    }
+}
+
+json merged(json base, const json& overrides, const std::string& section) {
+    if (overrides.contains(section)) base.merge_patch(overrides.at(section));
+    return base;
+}
+
+bool sameJoints(const motion::Skeleton& a, const motion::Skeleton& b) {
+    if (a.jointCount() != b.jointCount()) return false;
+    for (int j = 0; j < a.jointCount(); ++j)
+        if (a.joint(j).name != b.joint(j).name || a.parent(j) != b.parent(j)) return false;
+    return true;
+}
+
+json featuresSection(const features::FeatureLayout& layout) {
+    return {{"layout_version", features::FeatureLayout::kVersion}, {"joints", layout.joints}, {"dim", layout.dim()}};
+}
+
+// Everything a stage needs before its trainer: the model directory checked against the dataset,
+// the features of the train/val clips and the run's options.
+struct Prepared {
+    std::unique_ptr<features::FeatureCodec> codec;
+    TrainingData data;
+    bool statsComputed = false;
+    std::optional<CheckpointState> checkpoint;   // on resume
+    TrainingOptions options;
+    double seconds = 0.0;
+};
+
+Prepared prepare(Stage stage, const StageRequest& request, const model::ModelDirectory& dir, bool requireStats) {
+    const auto start = std::chrono::steady_clock::now();
+    Prepared p;
+    const fs::path folder = request.model / "training" / stageName(stage);
+    if (request.resume && hasCheckpoint(folder / "latest")) p.checkpoint = readCheckpointState(folder / "latest");
+
+    const json base = p.checkpoint ? p.checkpoint->training : defaultTrainingOptions(stage).toJson();
+    json training = merged(base, request.overrides, "training");
+    if (request.steps) training["steps"] = *request.steps;
+    if (request.batchSize) training["batch_size"] = *request.batchSize;
+    if (request.minutes) training["minutes"] = *request.minutes;
+    if (request.threads) training["threads"] = *request.threads;
+    p.options = TrainingOptions::fromJson(training, "--config training");
+
+    const data::Dataset dataset = loadDataset(request.data, request.model / "training" / "dataset", request.console);
+    if (dataset.clips.empty()) throw Error(request.data.string() + ": the dataset has no clips");
+    const motion::Skeleton& skeleton = dataset.clips.front().motion.skeleton();
+    if (dir.hasSection("skeleton") && !sameJoints(dir.skeleton(), skeleton))
+        throw Error(dir.configFile().string() + ": the model's skeleton differs from the dataset's (joint names or parents)");
+    p.codec = std::make_unique<features::FeatureCodec>(skeleton);
+    const features::FeatureLayout layout = p.codec->layout();
+    if (dir.hasSection("features") && dir.section("features") != featuresSection(layout))
+        throw Error(dir.configFile().string() + ": section 'features' is " + dir.section("features").dump() +
+                    ", the dataset gives " + featuresSection(layout).dump());
+
+    std::optional<features::FeatureStats> stats;
+    if (dir.has(model::ModelPart::Stats))
+        stats = features::FeatureStats::load(dir.file(model::ModelPart::Stats));
+    else if (requireStats)
+        dir.require(model::ModelPart::Stats);
+    torch::set_num_threads(p.options.threads);
+    p.data = prepareTrainingData(dataset, *p.codec, stats ? &*stats : nullptr, p.options.threads);
+    p.statsComputed = !stats;
+    dir.setSkeleton(skeleton, data::kDatasetFps);
+    dir.setSection("features", featuresSection(layout));
+    if (p.statsComputed) p.data.stats.save(dir.file(model::ModelPart::Stats));
+    p.seconds = secondsSince(start);
+    note(request.console, "data: %zu train clips (%.2f h), %zu val clips; features %s in %.1f s", p.data.train.clips.size(),
+         static_cast<double>(p.data.train.frames()) / data::kDatasetFps / 3600.0, p.data.val.clips.size(),
+         p.statsComputed ? "and new stats.safetensors" : "normalised with the model's stats", p.seconds);
+    return p;
+}
+
+StageReport trainAndRecord(Stage stage, const StageRequest& request, const model::ModelDirectory& dir, Prepared& p,
+                  TrainingTask& task, const MotionBatcher& batcher) {
+    StageReport report;
+    report.options = p.options;
+    report.config = task.config();
+    for (const torch::Tensor& t : task.parameters()) report.parameters += t.numel();
+    report.trainClips = batcher.clipCount();
+    report.droppedClips = batcher.droppedClips();
+    report.valClips = static_cast<int64_t>(p.data.val.clips.size());
+    report.trainHours = static_cast<double>(p.data.train.frames()) / data::kDatasetFps / 3600.0;
+    report.prepareSeconds = p.seconds;
+    note(request.console, "%s: %.2f M parameters; %lld train clips (%lld shorter than %d frames dropped); %lld steps of %d",
+         stageName(stage), static_cast<double>(report.parameters) / 1e6, static_cast<long long>(report.trainClips),
+         static_cast<long long>(report.droppedClips), p.options.minFrames, static_cast<long long>(p.options.steps),
+         p.options.batchSize);
+
+    LoopControl control;
+    control.folder = request.model / "training" / stageName(stage);
+    control.resume = request.resume;
+    control.cancel = request.cancel;
+    control.onProgress = request.onProgress;
+    control.console = request.console;
+    report.result = TrainingLoop(p.options, control).run(task);
+
+    const fs::path chosen = report.result.best.empty() ? report.result.latest : report.result.best;
+    loadCheckpoint(chosen, task.modules(), nullptr);
+    const CheckpointState state = readCheckpointState(chosen);
+    json runs = dir.hasSection("training") ? dir.section("training") : json::object();
+    runs[stageName(stage)] = {{"options", p.options.toJson()},
+                              {"steps", state.step},
+                              {"seconds", state.elapsedSeconds},
+                              {"stopped", stopReasonName(report.result.reason)},
+                              {"best_val_loss", state.valLoss},
+                              {"val_metrics", state.valMetrics},
+                              {"parameters", report.parameters},
+                              {"data", {{"source", fs::absolute(request.data).string()},
+                                        {"train_clips", report.trainClips},
+                                        {"val_clips", report.valClips},
+                                        {"train_hours", report.trainHours}}}};
+    dir.setSection("training", runs);
+    note(request.console, "%s: %s after %lld steps; exported the %s checkpoint (step %lld, val %.4f)", stageName(stage),
+         stopReasonName(report.result.reason), static_cast<long long>(report.result.step),
+         report.result.best.empty() ? "latest" : "best", static_cast<long long>(state.step), state.valLoss);
+    return report;
+}
+
+StageReport tokenizerStage(const StageRequest& request, const model::ModelDirectory& dir) {
+    checkSections(request.overrides, {"training", "tokenizer", "text_tokenizer"}, Stage::Tokenizer);
+    Prepared p = prepare(Stage::Tokenizer, request, dir, false);
+    const int joints = p.codec->layout().joints;
+    const json base = p.checkpoint ? p.checkpoint->config : model::TokenizerConfig::cpuDefault(joints).toJson();
+    const model::TokenizerConfig config =
+        model::TokenizerConfig::fromJson(merged(base, request.overrides, "tokenizer"), "--config tokenizer");
+
+    std::vector<fs::path> written;
+    if (!dir.has(model::ModelPart::TextTokenizer)) {
+        model::JsonFields text(request.overrides.value("text_tokenizer", json::object()), "--config text_tokenizer");
+        const int vocabulary = text.getOr<int>("vocab_size", kDefaultTextVocabulary);
+        text.rejectUnknown();
+        std::vector<std::string> captions;
+        for (const FeatureClip& c : p.data.train.clips) captions.insert(captions.end(), c.captions.begin(), c.captions.end());
+        model::TextTokenizer::train(captions, vocabulary, dir.file(model::ModelPart::TextTokenizer));
+        note(request.console, "caption tokenizer: trained on %zu train captions (at most %d pieces)", captions.size(), vocabulary);
+        written.push_back(dir.file(model::ModelPart::TextTokenizer));
+    }
+    if (p.statsComputed) written.push_back(dir.file(model::ModelPart::Stats));
+
+    TokenizerTrainer trainer(config, p.data, *p.codec, p.options);
+    StageReport report = trainAndRecord(Stage::Tokenizer, request, dir, p, trainer, trainer.batcher());
+    trainer.tokenizer()->save(dir.file(model::ModelPart::MotionTokenizer));
+    dir.setSection("tokenizer", config.toJson());
+    written.push_back(dir.file(model::ModelPart::MotionTokenizer));
+    report.written = written;
+    return report;
+}
+
+StageReport transformerStage(const StageRequest& request, const model::ModelDirectory& dir) {
+    checkSections(request.overrides, {"training", "transformer", "text_encoder"}, Stage::Transformer);
+    dir.require(model::ModelPart::MotionTokenizer);
+    const model::TokenizerConfig tokenizerConfig =
+        model::TokenizerConfig::fromJson(dir.section("tokenizer"), dir.configFile().string() + ": tokenizer");
+    model::MotionTokenizer tokenizer(tokenizerConfig);
+    tokenizer->load(dir.file(model::ModelPart::MotionTokenizer));
+    Prepared p = prepare(Stage::Transformer, request, dir, true);
+
+    model::TextEncoder text{nullptr};
+    if (!request.hfT5.empty()) {
+        if (request.overrides.contains("text_encoder"))
+            throw Error("--config: section 'text_encoder' cannot change a Hugging Face T5 (given with --t5)");
+        text = model::TextEncoderImpl::fromHfT5(request.hfT5);
+    } else {
+        dir.require(model::ModelPart::TextTokenizer);
+        model::SentencePiece pieces = model::SentencePiece::load(dir.file(model::ModelPart::TextTokenizer));
+        const json base = p.checkpoint ? p.checkpoint->config.at("text_encoder")
+                                       : model::TextEncoderConfig::scratch(pieces.vocabSize()).toJson();
+        text = model::TextEncoder(
+            model::TextEncoderConfig::fromJson(merged(base, request.overrides, "text_encoder"), "--config text_encoder"),
+            pieces);
+    }
+    model::TransformerConfig defaults;
+    defaults.layout = tokenizerConfig.layout();
+    defaults.codebookSize = tokenizerConfig.codebookSize;
+    defaults.textDim = static_cast<int>(text->featureDim());
+    const json base = p.checkpoint ? p.checkpoint->config.at("transformer") : model::toJson(defaults);
+    const model::TransformerConfig config =
+        model::transformerConfigFromJson(merged(base, request.overrides, "transformer"), "--config transformer");
+
+    TransformerTrainer trainer(config, tokenizer, text, p.data, p.options);
+    StageReport report = trainAndRecord(Stage::Transformer, request, dir, p, trainer, trainer.batcher());
+    model::saveModule(*trainer.transformer(), dir.file(model::ModelPart::Transformer),
+                      {{"config", model::toJson(config).dump()}});
+    trainer.textEncoder()->save(dir.path());
+    dir.setSection("transformer", model::toJson(config));
+    dir.setSection("text_encoder", trainer.textEncoder()->config().toJson());
+    report.written = {dir.file(model::ModelPart::Transformer), dir.file(model::ModelPart::TextEncoder)};
+    return report;
+}
+
+StageReport refinerStage(const StageRequest& request, const model::ModelDirectory& dir) {
+    checkSections(request.overrides, {"training", "refiner"}, Stage::Refiner);
+    Prepared p = prepare(Stage::Refiner, request, dir, false);
+    model::RootRefinerConfig defaults;
+    defaults.featureDim = p.codec->layout().dim();
+    const json base = p.checkpoint ? p.checkpoint->config : defaults.toJson();
+    const model::RootRefinerConfig config =
+        model::RootRefinerConfig::fromJson(merged(base, request.overrides, "refiner"), "--config refiner");
+
+    RootRefinerTrainer trainer(config, p.data, p.options);
+    StageReport report = trainAndRecord(Stage::Refiner, request, dir, p, trainer, trainer.batcher());
+    trainer.refiner()->save(dir.file(model::ModelPart::Refiner));
+    dir.setSection("refiner", config.toJson());
+    report.written = {dir.file(model::ModelPart::Refiner)};
+    if (p.statsComputed) report.written.push_back(dir.file(model::ModelPart::Stats));
+    return report;
+}
+
+}  // namespace
+
+const char* stageName(Stage stage) {
+    switch (stage) {
+        case Stage::Tokenizer: return "tokenizer";
+        case Stage::Transformer: return "transformer";
+        case Stage::Refiner: return "refiner";
+    }
+    return "?";
+}
+
+TrainingOptions defaultTrainingOptions(Stage stage) {
+    TrainingOptions o;
+    switch (stage) {
+        case Stage::Tokenizer:   // spec §2.6: lr 3e-4, wd 0, clip 0.5
+            o.learningRate = 3e-4;
+            o.weightDecay = 0.0;
+            o.gradientClip = 0.5;
+            break;
+        case Stage::Transformer:   // spec §3.5: lr 2e-4, wd 1e-5, no clipping (we clip at 1 for the joint text encoder)
+            o.learningRate = 2e-4;
+            o.weightDecay = 1e-5;
+            o.gradientClip = 1.0;
+            break;
+        case Stage::Refiner:   // spec §4.4: lr 2e-4, wd 1e-5, clip 0.5
+            o.learningRate = 2e-4;
+            o.weightDecay = 1e-5;
+            o.gradientClip = 0.5;
+            break;
+    }
+    return o;
+}
+
+StageReport runStage(Stage stage, const StageRequest& request) {
+    const model::ModelDirectory dir(request.model);
+    fs::create_directories(request.model);
+    switch (stage) {
+        case Stage::Tokenizer: return tokenizerStage(request, dir);
+        case Stage::Transformer: return transformerStage(request, dir);
+        case Stage::Refiner: return refinerStage(request, dir);
+    }
+    throw Error("unknown training stage");
+}
+
+}  // namespace momask::train

@@ -1,0 +1,79 @@
+#pragma once
+// One training stage of a model directory, end to end: the dataset, the feature statistics, the
+// configuration (defaults, or the checkpoint's on resume, with overrides), the TrainingLoop, and
+// the export of the best weights into the model directory (ModelDirectory.h). The `momask train`
+// commands and the app's fine-tune panel call this.
+//
+//   tokenizer    trains the sentencepiece caption tokenizer on the train captions when the model
+//                has none (vocabulary: "text_tokenizer": {"vocab_size"}), computes
+//                stats.safetensors when absent, trains the motion tokenizer;
+//                writes tokenizer.model, stats.safetensors, tokenizer.safetensors.
+//   transformer  needs tokenizer.safetensors (and tokenizer.model unless a HF T5 is given);
+//                trains the masked transformer with our text encoder (jointly) or a frozen HF T5;
+//                writes transformer.safetensors and text_encoder.{json,safetensors}.
+//   refiner      trains the root refiner; writes refiner.safetensors.
+// Every stage records the skeleton, fps, "features" ({"layout_version", "joints", "dim"}), its
+// part's config section and a "training" entry ({"<stage>": {"options", "steps", "seconds",
+// "stopped", "best_val_loss", "val_metrics", "parameters", "data"}}) in config.json. Statistics
+// already in the model directory are reused, so every part sees the same normalisation; a model
+// directory made for another skeleton is refused.
+//
+// Checkpoints and the log live in MODEL/training/<stage>/ (TrainingLoop.h); they are not part of
+// the shared model. A dataset given as a root of takes is built once and cached in
+// MODEL/training/dataset/.
+#include <atomic>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/train/TrainingLoop.h"
+#include "engine/train/TrainingOptions.h"
+
+namespace momask::train {
+
+enum class Stage { Tokenizer, Transformer, Refiner };
+const char* stageName(Stage stage);   // "tokenizer", "transformer", "refiner"
+
+// The default TrainingOptions of each stage (sized for a 2-core CPU; see the .cpp for the numbers).
+TrainingOptions defaultTrainingOptions(Stage stage);
+
+struct StageRequest {
+    std::filesystem::path data;    // a dataset folder (dataset.bin) or a root of takes
+    std::filesystem::path model;   // the model directory (created when needed)
+    // Merged onto the defaults (or, on resume, the checkpoint's settings) as a JSON merge patch:
+    // {"training": {...}} plus, per stage, "tokenizer" and "text_tokenizer" | "transformer" and
+    // "text_encoder" | "refiner". Unknown keys and fields are errors naming them.
+    nlohmann::json overrides = nlohmann::json::object();
+    std::optional<int64_t> steps;        // shortcuts for training.steps, .batch_size, .minutes, .threads
+    std::optional<int> batchSize;
+    std::optional<double> minutes;
+    std::optional<int> threads;
+    bool resume = false;
+    std::filesystem::path hfT5;    // transformer: a Hugging Face T5 v1.1 folder, used frozen
+    const std::atomic<bool>* cancel = nullptr;
+    std::function<void(const TrainingProgress&)> onProgress;
+    std::FILE* console = stderr;   // notes and progress lines; nullptr: silent
+};
+
+struct StageReport {
+    TrainingResult result;
+    TrainingOptions options;
+    nlohmann::json config;                          // the part's hyper-parameters as trained
+    int64_t parameters = 0;                         // trainable parameters
+    int64_t trainClips = 0, valClips = 0;           // clips the batchers use
+    int64_t droppedClips = 0;                       // train clips shorter than min_frames
+    double trainHours = 0.0;                        // of the train clips, at 30 fps
+    double prepareSeconds = 0.0;                    // dataset + features before the first step
+    std::vector<std::filesystem::path> written;     // model files written
+};
+
+// Throws momask::Error for user errors (missing inputs, bad overrides, a checkpoint that does not
+// match); the message names the file or field.
+StageReport runStage(Stage stage, const StageRequest& request);
+
+}  // namespace momask::train

@@ -1,0 +1,61 @@
+#pragma once
+// Trains the masked transformer (spec §3.4-3.5) on tokens of a frozen motion tokenizer, with the
+// text encoder either trained jointly (our from-scratch T5-style encoder) or frozen (a user's HF T5).
+//
+// Per step: a MotionBatcher batch (crops as for the tokenizer: frameUnit = the tokenizer's
+// frameMultiple()); tokens from the frozen tokenizer's encode() on those crops (computed per batch:
+// every crop is new, and the encoder costs a fraction of a training step); text features of the
+// batch's captions from the text encoder; MaskedTransformer::trainingLoss with a corruption
+// generator seeded by the step seed. Step metrics: "accuracy" (top-1 over the masked slots).
+// Validation: fixed val batches and fixed corruption seeds; loss = mean cross-entropy, metric
+// "accuracy".
+//
+// The transformer's config must match the tokenizer (layout, codebookSize) and the text encoder
+// (textDim); the constructor throws momask::Error naming the field otherwise.
+#include <torch/torch.h>
+
+#include "engine/model/MaskedTransformer.h"
+#include "engine/model/MotionTokenizer.h"
+#include "engine/model/TextEncoder.h"
+#include "engine/train/FeatureClips.h"
+#include "engine/train/MotionBatcher.h"
+#include "engine/train/TrainingOptions.h"
+#include "engine/train/TrainingTask.h"
+
+namespace momask::train {
+
+class TransformerTrainer : public TrainingTask {
+public:
+    // `data` must outlive the trainer. The tokenizer is switched to eval mode and never trained.
+    TransformerTrainer(const model::TransformerConfig& config, model::MotionTokenizer tokenizer,
+                       model::TextEncoder textEncoder, const TrainingData& data, const TrainingOptions& options);
+
+    std::string stage() const override { return "transformer"; }
+    // "transformer", plus "text_encoder" when it is trained (a frozen one is not checkpointed).
+    std::vector<NamedModule> modules() override;
+    std::vector<torch::Tensor> parameters() override;
+    StepLoss trainStep(int64_t step, uint64_t stepSeed) override;
+    Validation validate() override;
+    // {"transformer": ..., "text_encoder": ...}
+    nlohmann::json config() const override;
+
+    model::MaskedTransformer& transformer() { return transformer_; }
+    model::TextEncoder& textEncoder() { return textEncoder_; }
+    const MotionBatcher& batcher() const { return train_; }
+
+    // Tokens [B, S] of a batch in the transformer's slot layout (-1 past the valid ones) and the
+    // latent lengths [B].
+    std::pair<torch::Tensor, torch::Tensor> tokensOf(const MotionBatch& batch);
+
+private:
+    model::TrainingLoss lossOf(const MotionBatch& batch, torch::Generator& generator);
+
+    model::MaskedTransformer transformer_;
+    model::MotionTokenizer tokenizer_;
+    model::TextEncoder textEncoder_;
+    MotionBatcher train_, val_;
+    int batchSize_, validationBatches_;
+    uint64_t validationSeed_;
+};
+
+}  // namespace momask::train

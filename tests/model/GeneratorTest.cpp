@@ -1,0 +1,213 @@
+// Text to motion end to end on a tiny random model directory: durations, progress, cancellation,
+// seeds, batches and the root refiner.
+#include "engine/generate/Generator.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "GeneratorTestModel.h"
+#include "TestData.h"
+#include "engine/util/Error.h"
+
+namespace momask::generate {
+namespace {
+
+class GeneratorTest : public testing::Test {
+protected:
+    void SetUp() override {
+        torch::set_num_threads(1);
+        model = std::make_shared<model::MotionModel>(model::MotionModel::load(test::writeTinyModel(test::scratchDir() / "model")));
+    }
+    GenerationRequest request(std::vector<std::string> prompts, double seconds = 1.0, int steps = 4) const {
+        GenerationRequest r;
+        r.prompts = std::move(prompts);
+        r.seconds = seconds;
+        r.options.decoding.steps = steps;
+        r.options.decoding.seed = 11;
+        return r;
+    }
+    std::shared_ptr<model::MotionModel> model;
+};
+
+// Largest absolute difference of local rotations (quaternion components) and root positions (cm).
+struct MotionDifference {
+    double rotation = 0.0, root = 0.0, rootXZ = 0.0, nonRootRotation = 0.0;
+};
+MotionDifference difference(const motion::Motion& a, const motion::Motion& b) {
+    MotionDifference d;
+    for (int t = 0; t < a.frameCount(); ++t) {
+        for (int j = 0; j < a.jointCount(); ++j) {
+            const glm::quat p = a.localRotation(t, j), q = b.localRotation(t, j);
+            const double sameSign = std::abs(glm::dot(p, q));   // q and -q are one rotation
+            const double delta = 1.0 - std::min(1.0, sameSign);
+            d.rotation = std::max(d.rotation, delta);
+            if (j > 0) d.nonRootRotation = std::max(d.nonRootRotation, delta);
+        }
+        const glm::vec3 r = a.rootPosition(t) - b.rootPosition(t);
+        d.root = std::max({d.root, static_cast<double>(std::abs(r.x)), static_cast<double>(std::abs(r.y)),
+                           static_cast<double>(std::abs(r.z))});
+        d.rootXZ = std::max({d.rootXZ, static_cast<double>(std::abs(r.x)), static_cast<double>(std::abs(r.z))});
+    }
+    return d;
+}
+
+bool finite(const motion::Motion& m) {
+    for (int t = 0; t < m.frameCount(); ++t) {
+        if (!std::isfinite(m.rootPosition(t).x + m.rootPosition(t).y + m.rootPosition(t).z)) return false;
+        for (int j = 0; j < m.jointCount(); ++j) {
+            const glm::quat q = m.localRotation(t, j);
+            if (!std::isfinite(q.w + q.x + q.y + q.z)) return false;
+        }
+    }
+    return true;
+}
+
+TEST_F(GeneratorTest, AMotionOfTheRequestedDurationOnTheModelSkeleton) {
+    Generator generator(model);
+    const GenerationResult result = generator.generate(request({"a person walks forward."}, 1.0));
+    EXPECT_EQ(result.status, DecodeStatus::Completed);
+    EXPECT_EQ(result.stepsCompleted, 4);
+    ASSERT_EQ(result.motions.size(), 1u);
+    const motion::Motion& m = result.motions[0].motion;
+    EXPECT_EQ(result.frames, 32);   // 30 frames rounded to the 16-frame unit
+    EXPECT_EQ(m.frameCount(), 32);
+    EXPECT_FLOAT_EQ(m.fps(), 30.0f);
+    EXPECT_TRUE(m.skeleton().sameAs(model->skeleton()));
+    EXPECT_TRUE(finite(m));
+    EXPECT_TRUE(result.refined);
+    EXPECT_GT(result.timings.textEncodingMs, 0.0);
+    EXPECT_GT(result.timings.transformerMs, 0.0);
+    EXPECT_GT(result.timings.decodingMs, 0.0);
+    EXPECT_GT(result.timings.refinementMs, 0.0);
+}
+
+TEST_F(GeneratorTest, DurationsBecomeWholeFrameUnitsWithinTheModelsMaximum) {
+    const Generator generator(model);
+    EXPECT_EQ(generator.framesFor(0.1), 16);    // at least one unit
+    EXPECT_EQ(generator.framesFor(1.0), 32);    // 30 frames -> nearest multiple of 16
+    EXPECT_EQ(generator.framesFor(1.3), 48);    // 39 frames
+    EXPECT_EQ(generator.framesFor(100.0), 64);  // the tokenizer's maxFrames
+    EXPECT_THROW(generator.framesFor(0.0), Error);
+    EXPECT_THROW(generator.framesFor(std::nan("")), Error);
+}
+
+TEST_F(GeneratorTest, ProgressIsMonotonePerScaleAndEndsWithEveryTokenFixed) {
+    Generator generator(model);
+    std::vector<std::shared_ptr<const GenerationProgress>> events;
+    GenerationRequest r = request({"a person waves.", "someone jumps."}, 2.0, 6);
+    generator.generate(r, [&](std::shared_ptr<const GenerationProgress> p) { events.push_back(std::move(p)); });
+    ASSERT_EQ(events.size(), 6u);
+    for (size_t i = 0; i < events.size(); ++i) {
+        EXPECT_EQ(events[i]->step, static_cast<int>(i));
+        EXPECT_EQ(events[i]->steps, 6);
+        ASSERT_EQ(events[i]->prompts.size(), 2u);
+        for (size_t b = 0; b < 2; ++b) {
+            const PromptProgress& now = events[i]->prompts[b];
+            ASSERT_EQ(now.scaleFraction.size(), 3u);
+            for (size_t s = 0; s < 3; ++s) {
+                if (i > 0) {
+                    EXPECT_GE(now.scaleFraction[s], events[i - 1]->prompts[b].scaleFraction[s]) << i << " " << s;
+                }
+                EXPECT_EQ(now.scaleTokens[s].size(), static_cast<size_t>(16 >> (2 - s)));   // 64 frames: 16 latent steps / {4, 2, 1}
+            }
+        }
+    }
+    for (const PromptProgress& p : events.back()->prompts) {
+        for (double f : p.scaleFraction) EXPECT_DOUBLE_EQ(f, 1.0);
+        for (const auto& tokens : p.scaleTokens)
+            for (int32_t code : tokens) EXPECT_GE(code, 0);
+    }
+    EXPECT_LT(events.front()->promptFraction(0), 1.0);
+}
+
+TEST_F(GeneratorTest, CancellingAfterStepKStopsThereWithNoMotion) {
+    Generator generator(model);
+    std::atomic<bool> cancel{false};
+    int seen = 0;
+    const GenerationResult result = generator.generate(
+        request({"a person turns around."}, 1.0, 8),
+        [&](std::shared_ptr<const GenerationProgress> p) {
+            seen = p->step + 1;
+            if (seen == 3) cancel = true;
+        },
+        &cancel);
+    EXPECT_EQ(result.status, DecodeStatus::Cancelled);
+    EXPECT_EQ(result.stepsCompleted, 3);
+    EXPECT_EQ(seen, 3);
+    EXPECT_TRUE(result.motions.empty());
+    EXPECT_EQ(result.timings.decodingMs, 0.0);
+}
+
+TEST_F(GeneratorTest, TheSameSeedGivesTheSameMotionAndAnotherSeedAnotherOne) {
+    Generator generator(model);
+    GenerationRequest r = request({"a person kicks."});
+    const motion::Motion first = generator.generate(r).motions.at(0).motion;
+    const motion::Motion again = generator.generate(r).motions.at(0).motion;
+    const MotionDifference same = difference(first, again);
+    EXPECT_EQ(same.rotation, 0.0);
+    EXPECT_EQ(same.root, 0.0);
+    r.options.decoding.seed = 12;
+    const MotionDifference other = difference(first, generator.generate(r).motions.at(0).motion);
+    EXPECT_GT(other.rotation, 1e-3);
+}
+
+TEST_F(GeneratorTest, ABatchOfPromptsGivesOneMotionPerPromptAndSample) {
+    Generator generator(model);
+    const GenerationResult three = generator.generate(request({"a person walks.", "a person runs.", "a person bows."}));
+    ASSERT_EQ(three.motions.size(), 3u);
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_EQ(three.motions[i].prompt, i);
+        EXPECT_EQ(three.motions[i].sample, 0);
+        EXPECT_EQ(three.motions[i].motion.frameCount(), 32);
+    }
+    EXPECT_GT(difference(three.motions[0].motion, three.motions[1].motion).rotation, 1e-3);
+
+    GenerationRequest r = request({"a person walks.", "a person runs."});
+    r.options.samplesPerPrompt = 2;
+    const GenerationResult four = generator.generate(r);
+    ASSERT_EQ(four.motions.size(), 4u);
+    EXPECT_EQ(four.motions[1].prompt, 0);
+    EXPECT_EQ(four.motions[1].sample, 1);
+    EXPECT_EQ(four.motions[2].prompt, 1);
+    EXPECT_EQ(four.motions[2].sample, 0);
+    EXPECT_GT(difference(four.motions[0].motion, four.motions[1].motion).rotation, 1e-3);
+}
+
+TEST_F(GeneratorTest, TheRefinerReplacesTheRootTrajectoryAndKeepsThePose) {
+    Generator generator(model);
+    GenerationRequest r = request({"a person walks in a circle."}, 2.0);
+    r.options.refine = false;
+    const GenerationResult plain = generator.generate(r);
+    EXPECT_FALSE(plain.refined);
+    EXPECT_EQ(plain.timings.refinementMs, 0.0);
+    r.options.refine = true;
+    const GenerationResult refined = generator.generate(r);
+    EXPECT_TRUE(refined.refined);
+    const MotionDifference d = difference(plain.motions.at(0).motion, refined.motions.at(0).motion);
+    EXPECT_LT(d.nonRootRotation, 1e-4);   // re-extracted features decode to the same joint rotations
+    EXPECT_GT(d.rootXZ, 1e-3);            // the trajectory comes from the refiner's XZ velocity
+}
+
+TEST_F(GeneratorTest, EmptyPromptsAndBadOptionsAreClearErrors) {
+    Generator generator(model);
+    EXPECT_THROW(generator.generate(request({})), Error);
+    try {
+        generator.generate(request({"a person walks.", "  "}));
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("prompt 2"), std::string::npos) << e.what();
+    }
+    GenerationRequest r = request({"a person walks."});
+    r.options.samplesPerPrompt = 0;
+    EXPECT_THROW(generator.generate(r), Error);
+    r = request({"a person walks."});
+    r.options.decoding.steps = 0;
+    EXPECT_THROW(generator.generate(r), Error);
+}
+
+}  // namespace
+}  // namespace momask::generate

@@ -1,0 +1,81 @@
+#include <gtest/gtest.h>
+
+#include "engine/model/MaskedTransformer.h"
+#include "engine/model/TransformerConfig.h"
+#include "engine/util/Error.h"
+
+using namespace momask::model;
+
+namespace {
+
+std::string errorOf(const nlohmann::json& json) {
+    try {
+        transformerConfigFromJson(json, "model/config.json");
+    } catch (const momask::Error& e) {
+        return e.what();
+    }
+    return "";
+}
+
+}  // namespace
+
+TEST(MaskedTransformerConfig, RoundTripsThroughJson) {
+    TransformerConfig config;
+    config.codebookSize = 2048;
+    config.layout = {{4, 2, 1}, 64};
+    config.textDim = 768;
+    config.fuseMode = FuseMode::InContext;
+    config.corruption.perturbProb = 0.05;
+    const TransformerConfig back = transformerConfigFromJson(toJson(config));
+    EXPECT_EQ(toJson(back), toJson(config));
+    EXPECT_EQ(back.layout.scales, (std::vector<int>{4, 2, 1}));
+    EXPECT_EQ(back.fuseMode, FuseMode::InContext);
+    EXPECT_DOUBLE_EQ(back.corruption.perturbProb, 0.05);
+    EXPECT_EQ(back.maskId(), 2048);
+    EXPECT_EQ(back.padId(), 2049);
+}
+
+TEST(MaskedTransformerConfig, NamesMissingUnknownAndInvalidFields) {
+    nlohmann::json json = toJson(TransformerConfig{});
+    nlohmann::json missing = json;
+    missing.erase("heads");
+    EXPECT_EQ(errorOf(missing), "model/config.json: field 'heads': missing");
+    nlohmann::json unknown = json;
+    unknown["hedas"] = 4;
+    EXPECT_EQ(errorOf(unknown), "model/config.json: field 'hedas': unknown field");
+    nlohmann::json nested = json;
+    nested["corruption"].erase("mask_prob");
+    EXPECT_EQ(errorOf(nested), "model/config.json.corruption: field 'mask_prob': missing");
+    nlohmann::json badMode = json;
+    badMode["fuse_mode"] = "sideways";
+    EXPECT_NE(errorOf(badMode).find("field 'fuse_mode'"), std::string::npos);
+    nlohmann::json badHeads = json;
+    badHeads["heads"] = 3;
+    EXPECT_NE(errorOf(badHeads).find("field 'heads'"), std::string::npos);
+    nlohmann::json badProb = json;
+    badProb["corruption"]["condition_drop_prob"] = 1.5;
+    EXPECT_NE(errorOf(badProb).find("field 'condition_drop_prob'"), std::string::npos);
+    nlohmann::json badScales = json;
+    badScales["scales"] = {3, 1};  // 3 does not divide 80
+    EXPECT_NE(errorOf(badScales).find("field 'scales'"), std::string::npos);
+    nlohmann::json wrongType = json;
+    wrongType["layers"] = "four";
+    EXPECT_NE(errorOf(wrongType).find("field 'layers': wrong type"), std::string::npos);
+}
+
+TEST(MaskedTransformerConfig, PaperSizedModelHasTheReferenceParameterCount) {
+    // Spec §3.2 / §6: 18.26 M (cross-attention) and 13.53 M (in-context) without T5, with the
+    // (unused) 2 x 384 level embedding of the released state dict; our model has no such table.
+    TransformerConfig paper;
+    paper.codebookSize = 2048;
+    paper.textDim = 768;
+    paper.tokenEmbeddingDim = 512;
+    paper.modelDim = 384;
+    paper.layers = 8;
+    paper.heads = 8;
+    paper.feedForwardDim = 1024;
+    const int64_t levelEmbedding = 2 * 384;
+    EXPECT_NEAR(static_cast<double>(parameterCount(*MaskedTransformer(paper)) + levelEmbedding), 18.26e6, 0.01e6);
+    paper.fuseMode = FuseMode::InContext;
+    EXPECT_NEAR(static_cast<double>(parameterCount(*MaskedTransformer(paper)) + levelEmbedding), 13.53e6, 0.01e6);
+}

@@ -1,0 +1,119 @@
+// The three training stages end to end on a tiny synthetic dataset, as `momask train` runs them.
+#include "engine/train/TrainingStage.h"
+
+#include <gtest/gtest.h>
+
+#include "TestData.h"
+#include "TrainerTestData.h"
+#include "engine/data/DatasetCache.h"
+#include "engine/model/ModelDirectory.h"
+#include "engine/model/MotionTokenizer.h"
+#include "engine/model/RootRefiner.h"
+#include "engine/model/TextEncoder.h"
+#include "engine/util/Error.h"
+
+namespace momask::train {
+namespace {
+
+using nlohmann::json;
+
+const json kTraining = {{"steps", 2},           {"batch_size", 4},          {"min_frames", 64}, {"warmup_steps", 1},
+                        {"log_every", 1},       {"validate_every", 2},      {"validation_batches", 1}};
+
+class StageTrainer : public testing::Test {
+protected:
+    void SetUp() override {
+        dataDir = test::scratchDir();
+        data::writeDatasetCache(test::trainerDataset(), 1, dataDir / "dataset.bin");
+        modelDir = test::scratchDir() / "model";
+    }
+    StageRequest request(const json& overrides) const {
+        StageRequest r;
+        r.data = dataDir;
+        r.model = modelDir;
+        r.overrides = overrides;
+        r.threads = 2;
+        r.console = nullptr;
+        return r;
+    }
+    std::string errorOf(Stage stage, const StageRequest& r) const {
+        try {
+            runStage(stage, r);
+        } catch (const Error& e) {
+            return e.what();
+        }
+        return "(no error)";
+    }
+    std::filesystem::path dataDir, modelDir;
+};
+
+const json kTokenizer = {{"training", kTraining},
+                         {"tokenizer", {{"width", 32}, {"codeDim", 16}, {"codebookSize", 32}, {"attentionHeads", 2}, {"maxFrames", 64}}},
+                         {"text_tokenizer", {{"vocab_size", 60}}}};
+
+TEST_F(StageTrainer, TokenizerThenTransformerThenRefinerFillTheModelDirectory) {
+    const StageReport tokenizer = runStage(Stage::Tokenizer, request(kTokenizer));
+    EXPECT_EQ(tokenizer.result.step, 2);
+    EXPECT_EQ(tokenizer.trainClips, 4);
+    EXPECT_EQ(tokenizer.droppedClips, 1);
+    EXPECT_EQ(tokenizer.valClips, 2);
+    EXPECT_EQ(tokenizer.written.size(), 3u);
+    const model::ModelDirectory dir(modelDir);
+    for (auto part : {model::ModelPart::Stats, model::ModelPart::TextTokenizer, model::ModelPart::MotionTokenizer})
+        EXPECT_TRUE(dir.has(part)) << dir.file(part);
+    EXPECT_EQ(dir.section("tokenizer").at("width"), 32);
+    EXPECT_EQ(dir.section("features").at("dim"), 260);
+    EXPECT_EQ(dir.skeleton().jointCount(), 21);
+    EXPECT_EQ(dir.section("training").at("tokenizer").at("steps"), 2);
+    EXPECT_TRUE(dir.section("training").at("tokenizer").at("val_metrics").contains("mpjpe_cm"));
+    model::MotionTokenizer loaded(model::TokenizerConfig::fromJson(dir.section("tokenizer"), "test"));
+    loaded->load(dir.file(model::ModelPart::MotionTokenizer));
+    EXPECT_TRUE(loaded->quantizer()->initialised());
+
+    const json transformer = {{"training", kTraining},
+                              {"transformer", {{"model_dim", 32}, {"layers", 1}, {"heads", 2}, {"feed_forward_dim", 64},
+                                               {"token_embedding_dim", 16}}},
+                              {"text_encoder", {{"t5", {{"d_model", 24}, {"d_kv", 8}, {"num_heads", 3}, {"d_ff", 48}, {"num_layers", 1}}}}}};
+    const StageReport t = runStage(Stage::Transformer, request(transformer));
+    EXPECT_EQ(t.result.step, 2);
+    EXPECT_TRUE(dir.has(model::ModelPart::Transformer));
+    EXPECT_TRUE(dir.has(model::ModelPart::TextEncoder));
+    EXPECT_EQ(dir.section("transformer").at("text_dim"), 24);   // follows the text encoder
+    EXPECT_EQ(dir.section("transformer").at("codebook_size"), 32);
+    EXPECT_EQ(dir.section("transformer").at("scales"), json({4, 2, 1}));
+    EXPECT_EQ(model::TextEncoderImpl::load(modelDir)->featureDim(), 24);
+
+    const StageReport r = runStage(Stage::Refiner, request({{"training", kTraining}, {"refiner", {{"width", 16}, {"window_frames", 32}}}}));
+    EXPECT_EQ(r.result.step, 2);
+    EXPECT_EQ(dir.section("refiner").at("width"), 16);
+    model::RootRefiner refiner(model::RootRefinerConfig::fromJson(dir.section("refiner")));
+    refiner->load(dir.file(model::ModelPart::Refiner));
+    EXPECT_EQ(dir.section("training").size(), 3u);
+
+    // Resume continues the checkpoint (and may extend it); a changed model config is refused.
+    StageRequest more = request({{"training", kTraining}, {"refiner", {{"width", 16}, {"window_frames", 32}}}});
+    more.resume = true;
+    more.steps = 4;
+    EXPECT_EQ(runStage(Stage::Refiner, more).result.step, 4);
+    StageRequest changed = request({{"refiner", {{"width", 24}}}});
+    changed.resume = true;
+    EXPECT_NE(errorOf(Stage::Refiner, changed).find("differs from the checkpoint's at /width"), std::string::npos);
+    EXPECT_NE(errorOf(Stage::Refiner, request({})).find("a checkpoint exists"), std::string::npos);
+}
+
+TEST_F(StageTrainer, ClearErrorsForMissingPartsAndBadOverrides) {
+    const std::string noTokenizer = errorOf(Stage::Transformer, request({}));
+    EXPECT_NE(noTokenizer.find("has no tokenizer.safetensors: run `momask train tokenizer"), std::string::npos) << noTokenizer;
+    const std::string section = errorOf(Stage::Refiner, request({{"tokenizer", json::object()}}));
+    EXPECT_NE(section.find("unknown section 'tokenizer' for the refiner stage"), std::string::npos) << section;
+    const std::string field = errorOf(Stage::Refiner, request({{"refiner", {{"widht", 3}}}}));
+    EXPECT_NE(field.find("--config refiner: field 'widht': unknown field"), std::string::npos) << field;
+    const std::string training = errorOf(Stage::Refiner, request({{"training", {{"steps", -1}}}}));
+    EXPECT_NE(training.find("--config training: field 'steps'"), std::string::npos) << training;
+    StageRequest missing = request({});
+    missing.data = dataDir / "nothing";
+    EXPECT_NE(errorOf(Stage::Refiner, missing).find("neither a dataset folder"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace momask::train

@@ -1,0 +1,67 @@
+#include "TrainerTestData.h"
+
+#include "engine/SyntheticMotion.h"
+
+namespace momask::test {
+
+namespace {
+
+data::Clip clip(const std::string& id, motion::Motion motion, data::Split split, std::vector<std::string> captions) {
+    data::Clip c;
+    c.id = id;
+    c.source = id + ".bvh";
+    c.dataset = "synthetic";
+    c.scenario = "synthetic/" + id;
+    c.endFrame = motion.frameCount();
+    c.motion = std::move(motion);
+    for (std::string& text : captions) c.captions.push_back({std::move(text), true});
+    c.split = split;
+    return c;
+}
+
+}  // namespace
+
+data::Dataset trainerDataset(int frames) {
+    const SyntheticCharacter character = bandaiLikeCharacter();
+    const float fps = 30.0f;
+    data::Dataset d;
+    using data::Split;
+    d.clips.push_back(clip("walk", walkingMotion(character, frames, fps), Split::Train,
+                           {"a person walks forward.", "someone walks straight ahead."}));
+    d.clips.push_back(clip("wave", wavingMotion(character, frames, fps), Split::Train,
+                           {"a person waves the right hand.", "someone stands and waves."}));
+    d.clips.push_back(clip("wiggle1", sinusoidMotion(character.skeleton, frames, fps, 1, 20.0f), Split::Train,
+                           {"a person wiggles every joint.", "someone moves strangely."}));
+    d.clips.push_back(clip("wiggle2", sinusoidMotion(character.skeleton, frames, fps, 2, 20.0f), Split::Train,
+                           {"a person sways slowly.", "someone rocks back and forth."}));
+    d.clips.push_back(clip("short", walkingMotion(character, 20, fps), Split::Train, {"a short walk.", "two steps."}));
+    d.clips.push_back(clip("walk-val", walkingMotion(character, frames + 8, fps).slice(8, frames), Split::Val,
+                           {"a person walks on.", "someone keeps walking."}));
+    d.clips.push_back(clip("wiggle-val", sinusoidMotion(character.skeleton, frames, fps, 3, 20.0f), Split::Val,
+                           {"a person wiggles.", "someone twists."}));
+    d.takes = static_cast<int>(d.clips.size());
+    return d;
+}
+
+TrainerData trainerData(int frames) {
+    TrainerData t;
+    t.dataset = trainerDataset(frames);
+    t.codec = std::make_unique<features::FeatureCodec>(t.dataset.clips.front().motion.skeleton());
+    t.data = train::prepareTrainingData(t.dataset, *t.codec, nullptr, 1);
+    return t;
+}
+
+model::TokenizerConfig tinyTrainerTokenizer() {
+    model::TokenizerConfig c = model::TokenizerConfig::cpuDefault(21);
+    c.width = 32;
+    c.codeDim = 16;
+    c.codebookSize = 32;
+    c.attentionHeads = 2;
+    c.maxFrames = 64;
+    c.scales = {4, 2, 1};
+    c.dropout = 0.0;
+    c.attentionDropout = 0.0;
+    return c;
+}
+
+}  // namespace momask::test

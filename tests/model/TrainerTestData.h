@@ -1,0 +1,27 @@
+#pragma once
+// A small synthetic dataset for the trainer tests: the Bandai-like character (21 joints, D = 260)
+// walking, waving and moving in sinusoids, with captions, in train and val splits.
+#include <memory>
+
+#include "engine/data/Dataset.h"
+#include "engine/features/FeatureCodec.h"
+#include "engine/model/TokenizerConfig.h"
+#include "engine/train/FeatureClips.h"
+
+namespace momask::test {
+
+// Train: 4 clips of exactly `frames` frames (walk, wave, two sinusoids) plus one 20-frame clip;
+// val: 2 clips of `frames` frames. Every clip has two captions.
+data::Dataset trainerDataset(int frames = 64);
+
+struct TrainerData {
+    data::Dataset dataset;
+    std::unique_ptr<features::FeatureCodec> codec;
+    train::TrainingData data;   // stats computed on the train split
+};
+TrainerData trainerData(int frames = 64);
+
+// Width 32, code dim 16, K 32, scales {4, 2, 1} (16-frame unit), 64 frames, no dropout, for D = 260.
+model::TokenizerConfig tinyTrainerTokenizer();
+
+}  // namespace momask::test

@@ -1,0 +1,113 @@
+#include "engine/train/TransformerTrainer.h"
+
+#include <gtest/gtest.h>
+
+#include "TestData.h"
+#include "TextTestCorpus.h"
+#include "TrainerTestData.h"
+#include "engine/train/TrainingLoop.h"
+#include "engine/util/Error.h"
+
+namespace momask::train {
+namespace {
+
+model::TextEncoderConfig tinyText(int vocabSize) {
+    model::TextEncoderConfig c = model::TextEncoderConfig::scratch(vocabSize);
+    c.t5.dModel = 32;
+    c.t5.dKv = 8;
+    c.t5.numHeads = 4;
+    c.t5.dFf = 64;
+    c.t5.numLayers = 1;
+    c.t5.dropoutRate = 0.0;
+    return c;
+}
+
+model::TransformerConfig tinyTransformer(const model::TokenizerConfig& tokenizer, int textDim) {
+    model::TransformerConfig c;
+    c.codebookSize = tokenizer.codebookSize;
+    c.layout = tokenizer.layout();
+    c.textDim = textDim;
+    c.tokenEmbeddingDim = 32;
+    c.modelDim = 64;
+    c.layers = 2;
+    c.heads = 4;
+    c.feedForwardDim = 128;
+    c.dropout = 0.0;
+    c.maxPositions = 128;
+    return c;
+}
+
+struct Fixture {
+    test::TrainerData t = test::trainerData();
+    model::MotionTokenizer tokenizer{test::tinyTrainerTokenizer()};
+    model::TextEncoder text{nullptr};
+    TrainingOptions options;
+
+    Fixture() {
+        options.batchSize = 4;
+        options.minFrames = 64;
+        options.validationBatches = 1;
+        options.threads = 2;
+        // A codebook initialised from the data (the first training call does it), so tokens vary.
+        tokenizer->train();
+        const MotionBatcher batcher(t.data.train, BatcherOptions{64, 16, 64, true, 1});
+        const MotionBatch batch = batcher.batch(0, 4);
+        tokenizer->forward(batch.features, batch.lengths);
+        const auto model = test::trainTestTokenizer(test::scratchDir(), 120);
+        const model::SentencePiece pieces = model::SentencePiece::load(model);
+        text = model::TextEncoder(tinyText(pieces.vocabSize()), pieces);
+    }
+};
+
+TEST(TransformerTrainer, OverfitsOneBatchAndTrainsTheTextEncoderJointly) {
+    Fixture f;
+    TransformerTrainer trainer(tinyTransformer(f.tokenizer->config(), 32), f.tokenizer, f.text, f.t.data, f.options);
+    ASSERT_EQ(trainer.modules().size(), 2u);
+    const auto [tokens, latent] = trainer.tokensOf(trainer.batcher().batch(0, 4));
+    EXPECT_EQ(tokens.sizes(), (std::vector<int64_t>{4, 4 + 8 + 16}));
+    EXPECT_TRUE(torch::equal(latent, torch::full({4}, 16, torch::kInt64)));
+    EXPECT_GT(std::get<0>(torch::_unique(tokens)).numel(), 3);
+    const torch::Tensor textBefore = f.text->encoder->embed_tokens->weight.clone();
+
+    TrainingOptions options = f.options;
+    options.steps = 150;
+    options.learningRate = 3e-3;
+    options.warmupSteps = 10;
+    options.decay = LearningRateDecay::Constant;
+    options.logEvery = 15;
+    options.validateEvery = 150;
+    std::vector<TrainingProgress> snapshots;
+    LoopControl control;
+    control.folder = test::scratchDir();
+    control.console = nullptr;
+    control.onProgress = [&](const TrainingProgress& p) { snapshots.push_back(p); };
+    TrainingLoop(options, control).run(trainer);
+
+    ASSERT_EQ(snapshots.size(), 11u);
+    const double first = snapshots.front().loss, last = snapshots[9].loss;
+    EXPECT_LT(last, first / 3) << "first " << first << " last " << last;
+    EXPECT_GT(snapshots[9].metrics.at("accuracy"), 0.6);
+    EXPECT_TRUE(snapshots.back().valMetrics.count("accuracy"));
+    EXPECT_FALSE(torch::equal(textBefore, f.text->encoder->embed_tokens->weight));
+    EXPECT_FALSE(f.tokenizer->is_training());
+}
+
+TEST(TransformerTrainer, ConfigMustMatchTheTokenizerAndTextEncoder) {
+    Fixture f;
+    model::TransformerConfig wrongText = tinyTransformer(f.tokenizer->config(), 48);
+    try {
+        TransformerTrainer(wrongText, f.tokenizer, f.text, f.t.data, f.options);
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("field 'text_dim'"), std::string::npos) << e.what();
+    }
+    model::TransformerConfig wrongCodes = tinyTransformer(f.tokenizer->config(), 32);
+    wrongCodes.codebookSize = 64;
+    EXPECT_THROW(TransformerTrainer(wrongCodes, f.tokenizer, f.text, f.t.data, f.options), Error);
+    model::TransformerConfig wrongLayout = tinyTransformer(f.tokenizer->config(), 32);
+    wrongLayout.layout = {{2, 1}, 16};
+    EXPECT_THROW(TransformerTrainer(wrongLayout, f.tokenizer, f.text, f.t.data, f.options), Error);
+}
+
+}  // namespace
+}  // namespace momask::train
