@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/util/Error.h"
+
 namespace momask::test {
 
 std::optional<std::filesystem::path> mocapDir() {
@@ -23,6 +25,15 @@ std::filesystem::path scratchDir() {
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir;
+}
+
+std::string errorOf(const std::function<void()>& action) {
+    try {
+        action();
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "(no error)";
 }
 
 }  // namespace momask::test

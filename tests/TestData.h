@@ -1,6 +1,7 @@
 #pragma once
-// Where tests find real mocap and scratch space.
+// Where tests find real mocap and scratch space; the message of an expected error.
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -10,6 +11,8 @@ namespace momask::test {
 std::optional<std::filesystem::path> mocapDir();
 // A fresh, empty scratch folder unique to the calling test.
 std::filesystem::path scratchDir();
+// The message of the momask::Error that `action` throws, or "(no error)" when it throws none.
+std::string errorOf(const std::function<void()>& action);
 
 }  // namespace momask::test
 

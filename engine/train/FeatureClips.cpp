@@ -6,6 +6,7 @@
 #include <mutex>
 #include <thread>
 
+#include "engine/data/Clip.h"
 #include "engine/util/Error.h"
 
 namespace momask::train {
@@ -103,6 +104,28 @@ TrainingData prepareTrainingData(const data::Dataset& dataset, const features::F
     data.train = normalised(dataset, trainIndices, trainRows, data.stats, trainUncaptioned);
     data.val = normalised(dataset, valIndices, valRows, data.stats, valUncaptioned);
     return data;
+}
+
+FeatureClips prepareSplit(const data::Dataset& dataset, data::Split split, const features::FeatureCodec& codec,
+                          const features::FeatureStats& stats, int workers) {
+    if (stats.layout().joints != codec.layout().joints)
+        throw Error("feature stats are for " + std::to_string(stats.layout().joints) + " joints, the dataset's skeleton has " +
+                    std::to_string(codec.layout().joints));
+    int uncaptioned = 0;
+    const std::vector<size_t> indices = captioned(dataset, split, uncaptioned);
+    std::vector<features::FeatureRows> rows = encodeAll(dataset, indices, codec, workers);
+    return normalised(dataset, indices, rows, stats, uncaptioned);
+}
+
+motion::Motion decodeNormalisedRows(const torch::Tensor& rows, const features::FeatureStats& stats,
+                                    const features::FeatureCodec& codec) {
+    const torch::Tensor cpu = rows.to(torch::kCPU, torch::kFloat32).contiguous();
+    features::FeatureRows r;
+    r.layout = stats.layout();
+    r.frames = static_cast<int>(cpu.size(0));
+    r.values.assign(cpu.data_ptr<float>(), cpu.data_ptr<float>() + cpu.numel());
+    stats.denormalise(r);
+    return codec.decode(r, data::kDatasetFps);
 }
 
 }  // namespace momask::train

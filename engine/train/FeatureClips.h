@@ -39,4 +39,14 @@ struct TrainingData {
 TrainingData prepareTrainingData(const data::Dataset& dataset, const features::FeatureCodec& codec,
                                  const features::FeatureStats* stats, int workers = 2);
 
+// The captioned clips of any split of `dataset`, normalised with `stats` (e.g. the test split for an
+// evaluation, with the model's statistics).
+FeatureClips prepareSplit(const data::Dataset& dataset, data::Split split, const features::FeatureCodec& codec,
+                          const features::FeatureStats& stats, int workers = 2);
+
+// Normalised rows [m, D] (any device) -> the motion FeatureCodec decodes from their de-normalised
+// values, at the dataset's 30 fps, in canonical placement.
+motion::Motion decodeNormalisedRows(const torch::Tensor& rows, const features::FeatureStats& stats,
+                                    const features::FeatureCodec& codec);
+
 }  // namespace momask::train

@@ -11,17 +11,6 @@ namespace {
 
 constexpr uint64_t kValidationSeed = 0x5EED0FA1ull;
 
-// Rows [m, D] of one normalised crop -> the motion FeatureCodec decodes from its de-normalised rows.
-motion::Motion decodeCrop(const torch::Tensor& rows, const features::FeatureStats& stats, const features::FeatureCodec& codec) {
-    const torch::Tensor cpu = rows.to(torch::kCPU, torch::kFloat32).contiguous();
-    features::FeatureRows r;
-    r.layout = stats.layout();
-    r.frames = static_cast<int>(cpu.size(0));
-    r.values.assign(cpu.data_ptr<float>(), cpu.data_ptr<float>() + cpu.numel());
-    stats.denormalise(r);
-    return codec.decode(r, data::kDatasetFps);
-}
-
 }  // namespace
 
 BatcherOptions tokenizerBatcherOptions(const model::TokenizerConfig& config, const TrainingOptions& options, uint64_t seed) {
@@ -65,8 +54,8 @@ double TokenizerTrainer::positionErrorCm(const torch::Tensor& reconstruction, co
     double sum = 0.0;
     for (int64_t b = 0; b < target.size(0); ++b) {
         const int64_t m = lengths[b].item<int64_t>();
-        const motion::Motion truth = decodeCrop(target[b].narrow(0, 0, m), data_.stats, codec_);
-        const motion::Motion guess = decodeCrop(reconstruction[b].narrow(0, 0, m), data_.stats, codec_);
+        const motion::Motion truth = decodeNormalisedRows(target[b].narrow(0, 0, m), data_.stats, codec_);
+        const motion::Motion guess = decodeNormalisedRows(reconstruction[b].narrow(0, 0, m), data_.stats, codec_);
         sum += features::comparePositions(truth, guess).meanCm;
     }
     return sum / static_cast<double>(target.size(0));

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -38,7 +39,9 @@ int lines(const std::string& s) {
 }  // namespace
 
 TEST(Cli, HelpOnEveryCommand) {
-    for (const std::string cmd : {"", "bvh", "bvh info", "bvh roundtrip", "dataset", "dataset build", "dataset captions"}) {
+    for (const std::string cmd : {"", "bvh", "bvh info", "bvh roundtrip", "dataset", "dataset build", "dataset captions",
+                                  "train", "train tokenizer", "train transformer", "train refiner", "generate", "eval",
+                                  "eval prompts", "eval tokenizer", "bench", "bench dataset", "bench generate"}) {
         const CliRun r = runMomask(cmd + " --help");
         EXPECT_EQ(r.exitCode, 0) << cmd;
         EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd << ": " << r.out;
@@ -100,4 +103,44 @@ TEST(Cli, DatasetBuildAndCaptionsOnAPlainFolder) {
     ASSERT_EQ(caps.exitCode, 0) << caps.out;
     EXPECT_NE(caps.out.find("[human] someone strolls ahead"), std::string::npos) << caps.out;
     EXPECT_NE(runMomask("dataset captions nope --data '" + (dir / "ds").string() + "'").exitCode, 0);
+}
+
+// The shipped default model (assets/models/default), found next to the build tree's executable.
+TEST(Cli, GenerateWithTheDefaultModelWritesAReadableBvhOfTheAskedLength) {
+    const auto dir = momask::test::scratchDir();
+    const std::string out = (dir / "wave.bvh").string();
+    const CliRun gen = runMomask("generate 'a person waves with the right hand' --seconds 2 --steps 4 --seed 3 --threads 2 -o '" + out + "'");
+    ASSERT_EQ(gen.exitCode, 0) << gen.out;
+    EXPECT_NE(gen.out.find("64 frames (2.13 s at 30 fps), 4 steps"), std::string::npos) << gen.out;
+    EXPECT_NE(gen.out.find("step 4/4  scale0 100%  scale1 100%  scale2 100%"), std::string::npos) << gen.out;
+    const momask::motion::Motion m = momask::motion::readBvh(out);
+    EXPECT_EQ(m.frameCount(), 64);
+    EXPECT_EQ(m.skeleton().jointCount(), 21);
+
+    const CliRun zero = runMomask("generate 'a walk' --seconds 0 -o '" + out + "'");
+    EXPECT_NE(zero.exitCode, 0);
+    EXPECT_NE(zero.out.find("--seconds"), std::string::npos) << zero.out;
+    const CliRun noModel = runMomask("generate 'a walk' --seconds 2 --model '" + (dir / "none").string() + "' -o '" + out + "'");
+    EXPECT_EQ(noModel.exitCode, 1);
+    EXPECT_EQ(lines(noModel.out), 1) << noModel.out;
+    EXPECT_NE(noModel.out.find((dir / "none").string()), std::string::npos) << noModel.out;
+}
+
+TEST(Cli, EvalPromptsMeasuresEveryMotionAndWritesAReport) {
+    const auto dir = momask::test::scratchDir();
+    std::ofstream(dir / "checks.json") << R"([{"prompt": "a person walks forward", "seconds": 2, "expect": {"moves": true}}])";
+    const std::string report = (dir / "report.md").string();
+    const CliRun r = runMomask("eval prompts '" + (dir / "checks.json").string() + "' --samples 2 --steps 4 --threads 2 --report '" +
+                               report + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_NE(r.out.find("/2 obey  \"a person walks forward\" (moves yes)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("of 2 motions obey their prompt"), std::string::npos) << r.out;
+    std::ifstream in(report);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("| 1 | a person walks forward | 2 | moves yes |"), std::string::npos) << text;
+
+    std::ofstream(dir / "bad.json") << R"([{"prompt": "x", "seconds": 2, "expect": {"turn": "up"}}])";
+    const CliRun bad = runMomask("eval prompts '" + (dir / "bad.json").string() + "'");
+    EXPECT_NE(bad.exitCode, 0);
+    EXPECT_NE(bad.out.find("bad.json: entry 1: expect: field 'turn'"), std::string::npos) << bad.out;
 }

@@ -5,6 +5,7 @@
 
 #include "ScriptedMotion.h"
 #include "SyntheticMotion.h"
+#include "TestData.h"
 #include "engine/util/Error.h"
 
 using namespace momask;
@@ -23,12 +24,7 @@ eval::PromptExpectation expectationOf(const std::string& expectJson) {
 }
 
 std::string errorOf(const std::string& json) {
-    try {
-        eval::parsePromptChecks(json, "checks.json");
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "(no error)";
+    return test::errorOf([&] { eval::parsePromptChecks(json, "checks.json"); });
 }
 
 }  // namespace

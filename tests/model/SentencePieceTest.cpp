@@ -12,14 +12,7 @@
 namespace momask::model {
 namespace {
 
-std::string errorOf(const std::function<void()>& action) {
-    try {
-        action();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "(no error)";
-}
+using test::errorOf;
 
 // Runs in a fresh process (threadsafe death-test style re-executes the binary), so the module
 // is not loaded yet when the override is set.

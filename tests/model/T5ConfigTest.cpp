@@ -2,19 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include "TestData.h"
+
 #include "engine/util/Error.h"
 
 namespace momask::model {
 namespace {
 
-std::string errorOf(const std::function<void()>& action) {
-    try {
-        action();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "(no error)";
-}
+using test::errorOf;
 
 TEST(T5Config, JsonRoundTripUsesHfNames) {
     T5Config config = T5Config::small(777);

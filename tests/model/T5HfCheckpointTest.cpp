@@ -13,14 +13,7 @@
 namespace momask::model {
 namespace {
 
-std::string errorOf(const std::function<void()>& action) {
-    try {
-        action();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "(no error)";
-}
+using test::errorOf;
 
 TEST(T5HfCheckpoint, MatchesAnIndependentReferenceForward) {
     const std::filesystem::path dir = test::scratchDir() / "tiny-t5";

@@ -19,14 +19,7 @@ struct TwoLayerImpl : torch::nn::Module {
 };
 TORCH_MODULE(TwoLayer);
 
-std::string errorOf(const std::function<void()>& action) {
-    try {
-        action();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "(no error)";
-}
+using test::errorOf;
 
 TEST(TensorIO, EveryDTypeRoundTripsThroughRawTensor) {
     const std::vector<torch::Tensor> tensors = {

@@ -13,14 +13,7 @@
 namespace momask::model {
 namespace {
 
-std::string errorOf(const std::function<void()>& action) {
-    try {
-        action();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "(no error)";
-}
+using test::errorOf;
 
 TextEncoderConfig tinyScratch(int vocabSize) {
     TextEncoderConfig config = TextEncoderConfig::scratch(vocabSize);

@@ -74,14 +74,7 @@ LoopControl quiet(const std::filesystem::path& folder) {
     return c;
 }
 
-std::string errorOf(const std::function<void()>& action) {
-    try {
-        action();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "(no error)";
-}
+using test::errorOf;
 
 TEST(TrainingLoop, LearnsValidatesAndKeepsLatestAndBestCheckpoints) {
     const auto dir = test::scratchDir();

@@ -1,0 +1,41 @@
+#pragma once
+// How well a trained motion tokenizer reconstructs whole clips it has not trained on (e.g. the
+// test split), for every prefix of its scales: the coarsest scale alone, the two coarsest, ...,
+// all of them. Leaving the finer scales out (-1 tokens, MotionTokenizer.h) is how a multi-scale
+// code trades tokens for error, which is the paper's Fig. 3 argument.
+//
+// Each clip is cut to its longest prefix that is a whole number of the tokenizer's frame units and
+// at most maxFrames (clips shorter than one unit are skipped), encoded, decoded from the prefix of
+// scales, de-normalised and decoded by FeatureCodec (canonical placement), and compared with the
+// same decode of its own rows by forward kinematics:
+//   mpjpeCm          mean world joint-position error (root drift included), centimetres
+//   bodyMpjpeCm      the same with both roots moved to the origin at every frame (pose only)
+// Both are means over clips of the per-clip mean over frames and joints.
+#include <vector>
+
+#include "engine/features/FeatureCodec.h"
+#include "engine/features/FeatureStats.h"
+#include "engine/model/MotionTokenizer.h"
+#include "engine/train/FeatureClips.h"
+
+namespace momask::train {
+
+struct ScalePrefixError {
+    int scales = 0;                // the coarsest `scales` scales decoded
+    double tokensPerSecond = 0.0;  // tokens of those scales per second of motion at the dataset fps
+    double mpjpeCm = 0.0;
+    double bodyMpjpeCm = 0.0;
+};
+
+struct ReconstructionReport {
+    int clips = 0;                 // clips evaluated
+    int skippedClips = 0;          // shorter than one frame unit
+    double seconds = 0.0;          // motion evaluated, seconds
+    std::vector<ScalePrefixError> prefixes;   // 1 .. scale count
+};
+
+// Runs `tokenizer` in eval mode, without gradients, one clip at a time on its device.
+ReconstructionReport evaluateReconstruction(model::MotionTokenizer& tokenizer, const FeatureClips& clips,
+                                            const features::FeatureStats& stats, const features::FeatureCodec& codec);
+
+}  // namespace momask::train

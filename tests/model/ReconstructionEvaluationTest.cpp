@@ -1,0 +1,62 @@
+// The tokenizer evaluation on a tiny random model: which clips count, the token rates of every
+// scale prefix, and errors that are exact where the answer is known.
+#include "engine/train/ReconstructionEvaluation.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "GeneratorTestModel.h"
+#include "TestData.h"
+#include "engine/model/MotionModel.h"
+
+namespace momask::train {
+namespace {
+
+FeatureClip clipOf(const std::string& id, torch::Tensor rows) {
+    FeatureClip c;
+    c.id = id;
+    c.captions = {"a clip"};
+    c.rows = std::move(rows);
+    return c;
+}
+
+TEST(ReconstructionEvaluation, CountsWholeFrameUnitsAndEveryScalePrefix) {
+    model::MotionModel m = model::MotionModel::load(test::writeTinyModel(test::scratchDir() / "model"));
+    const int dim = m.codec().layout().dim();
+    torch::manual_seed(3);
+    FeatureClips clips;
+    clips.layout = m.codec().layout();
+    clips.clips.push_back(clipOf("long", 0.3 * torch::randn({100, dim})));   // cut to 64 frames (maxFrames)
+    clips.clips.push_back(clipOf("mid", 0.3 * torch::randn({40, dim})));     // cut to 32 frames (2 units of 16)
+    clips.clips.push_back(clipOf("short", 0.3 * torch::randn({10, dim})));   // less than one unit: skipped
+
+    const ReconstructionReport r = evaluateReconstruction(m.tokenizer(), clips, m.stats(), m.codec());
+    EXPECT_EQ(r.clips, 2);
+    EXPECT_EQ(r.skippedClips, 1);
+    EXPECT_DOUBLE_EQ(r.seconds, (64 + 32) / 30.0);
+    ASSERT_EQ(r.prefixes.size(), 3u);   // scales {4, 2, 1}, 4x down-sampling: 7.5 latent steps per second
+    EXPECT_NEAR(r.prefixes[0].tokensPerSecond, 7.5 / 4, 1e-9);
+    EXPECT_NEAR(r.prefixes[1].tokensPerSecond, 7.5 / 4 + 7.5 / 2, 1e-9);
+    EXPECT_NEAR(r.prefixes[2].tokensPerSecond, 7.5 / 4 + 7.5 / 2 + 7.5, 1e-9);
+    for (const ScalePrefixError& e : r.prefixes) {
+        EXPECT_GT(e.mpjpeCm, 0.0) << "a random tokenizer does not reconstruct exactly";
+        EXPECT_GT(e.bodyMpjpeCm, 0.0);
+        EXPECT_TRUE(std::isfinite(e.mpjpeCm) && std::isfinite(e.bodyMpjpeCm));
+    }
+}
+
+TEST(ReconstructionEvaluation, AnEmptySplitGivesZerosNotNaNs) {
+    model::MotionModel m = model::MotionModel::load(test::writeTinyModel(test::scratchDir() / "model"));
+    FeatureClips none;
+    none.layout = m.codec().layout();
+    const ReconstructionReport r = evaluateReconstruction(m.tokenizer(), none, m.stats(), m.codec());
+    EXPECT_EQ(r.clips, 0);
+    for (const ScalePrefixError& e : r.prefixes) {
+        EXPECT_EQ(e.mpjpeCm, 0.0);
+        EXPECT_EQ(e.tokensPerSecond, 0.0);
+    }
+}
+
+}  // namespace
+}  // namespace momask::train
