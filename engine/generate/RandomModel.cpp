@@ -59,7 +59,13 @@ void writeRandomModel(const std::filesystem::path& dir, const motion::Skeleton& 
 
     parts.tokenizer.featureDim = layout.dim();
     parts.tokenizer.essentialDim = layout.essentialDim();
-    const model::MotionTokenizer tokenizer(parts.tokenizer);
+    model::MotionTokenizer tokenizer(parts.tokenizer);
+    {
+        // An untrained codebook is all zeros (filled from the first training batch): give every code
+        // its own random vector so that different tokens decode to different motions.
+        torch::NoGradGuard noGrad;
+        tokenizer->quantizer()->codebook().normal_();
+    }
     tokenizer->save(directory.file(model::ModelPart::MotionTokenizer));
     directory.setSection("tokenizer", parts.tokenizer.toJson());
 

@@ -19,6 +19,9 @@ public:
         if (!object_.is_object()) throw Error(where_ + ": expected a JSON object");
     }
 
+    // The object is read by reference: it must outlive the JsonFields (a temporary would dangle).
+    JsonFields(nlohmann::json&&, std::string) = delete;
+
     bool has(const std::string& key) const { return object_.contains(key); }
 
     template <typename T>

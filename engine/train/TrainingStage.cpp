@@ -197,7 +197,8 @@ StageReport tokenizerStage(const StageRequest& request, const model::ModelDirect
 
     std::vector<fs::path> written;
     if (!dir.has(model::ModelPart::TextTokenizer)) {
-        model::JsonFields text(request.overrides.value("text_tokenizer", json::object()), "--config text_tokenizer");
+        const json textOverrides = request.overrides.value("text_tokenizer", json::object());
+        model::JsonFields text(textOverrides, "--config text_tokenizer");
         const int vocabulary = text.getOr<int>("vocab_size", kDefaultTextVocabulary);
         text.rejectUnknown();
         std::vector<std::string> captions;
@@ -310,7 +311,9 @@ TrainingOptions defaultTrainingOptions(Stage stage) {
     return o;
 }
 
-StageReport runStage(Stage stage, const StageRequest& request) {
+StageReport runStage(Stage stage, const StageRequest& given) {
+    StageRequest request = given;
+    if (request.overrides.is_null()) request.overrides = json::object();   // no overrides
     const model::ModelDirectory dir(request.model);
     fs::create_directories(request.model);
     switch (stage) {

@@ -70,7 +70,7 @@ TEST(RootRefiner, SavesAndLoads) {
         other->load(file);
         FAIL() << "no error";
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("input.weight"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("tensor 'input."), std::string::npos) << e.what();
     }
 }
 

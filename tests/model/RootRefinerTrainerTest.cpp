@@ -75,8 +75,9 @@ TEST(RootRefinerTrainer, ResumesExactlyWithNoiseAndDropout) {
     torch::manual_seed(5);
     RootRefinerTrainer interrupted(tinyRefiner(), t.data, options);
     EXPECT_EQ(TrainingLoop(options, first).run(interrupted).step, 6);
-    LoopControl again = quiet();
-    again.folder = first.folder;
+    LoopControl again = first;   // the same folder (quiet() would empty this test's scratch folder again)
+    again.cancel = nullptr;
+    again.onProgress = {};
     again.resume = true;
     torch::manual_seed(6);   // other initial weights: the checkpoint must bring the state back
     RootRefinerTrainer resumed(tinyRefiner(), t.data, options);

@@ -23,9 +23,11 @@ const json kTraining = {{"steps", 2},           {"batch_size", 4},          {"mi
 class StageTrainer : public testing::Test {
 protected:
     void SetUp() override {
-        dataDir = test::scratchDir();
+        const std::filesystem::path scratch = test::scratchDir();   // (a second call would empty it again)
+        dataDir = scratch / "data";
+        std::filesystem::create_directories(dataDir);
         data::writeDatasetCache(test::trainerDataset(), 1, dataDir / "dataset.bin");
-        modelDir = test::scratchDir() / "model";
+        modelDir = scratch / "model";
     }
     StageRequest request(const json& overrides) const {
         StageRequest r;
