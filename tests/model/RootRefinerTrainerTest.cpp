@@ -19,27 +19,10 @@ model::RootRefinerConfig tinyRefiner() {
     return c;
 }
 
-TrainingOptions refinerOptions() {
-    TrainingOptions o;
-    o.batchSize = 4;
-    o.minFrames = 64;
-    o.steps = 150;
-    o.learningRate = 3e-3;
-    o.warmupSteps = 10;
-    o.decay = LearningRateDecay::Constant;
-    o.logEvery = 15;
-    o.validateEvery = 150;
-    o.validationBatches = 1;
-    o.threads = 2;
-    return o;
-}
+TrainingOptions refinerOptions() { return test::overfitOptions(150, 15); }
 
 LoopControl quiet(std::function<void(const TrainingProgress&)> onProgress = {}) {
-    LoopControl c;
-    c.folder = test::scratchDir();
-    c.console = nullptr;
-    c.onProgress = std::move(onProgress);
-    return c;
+    return test::quietLoop(test::scratchDir(), std::move(onProgress));
 }
 
 TEST(RootRefinerTrainer, OverfitsOneBatch) {

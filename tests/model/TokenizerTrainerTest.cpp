@@ -12,26 +12,13 @@ namespace {
 // One batch (the four 64-frame train clips, whole: the crop is the clip) seen over and over.
 TEST(TokenizerTrainer, OverfitsOneBatch) {
     const test::TrainerData t = test::trainerData();
-    TrainingOptions options;
-    options.batchSize = 4;
-    options.minFrames = 64;   // drops the 20-frame clip
-    options.steps = 120;
-    options.learningRate = 3e-3;
-    options.warmupSteps = 10;
-    options.decay = LearningRateDecay::Constant;
-    options.logEvery = 10;
-    options.validateEvery = 120;
-    options.validationBatches = 1;
-    options.threads = 2;
+    const TrainingOptions options = test::overfitOptions(120, 10);   // minFrames 64 drops the 20-frame clip
     TokenizerTrainer trainer(test::tinyTrainerTokenizer(), t.data, *t.codec, options);
     EXPECT_EQ(trainer.batcher().clipCount(), 4);
     EXPECT_EQ(trainer.batcher().droppedClips(), 1);
 
     std::vector<TrainingProgress> snapshots;
-    LoopControl control;
-    control.folder = test::scratchDir();
-    control.console = nullptr;
-    control.onProgress = [&](const TrainingProgress& p) { snapshots.push_back(p); };
+    const LoopControl control = test::quietLoop(test::scratchDir(), [&](const TrainingProgress& p) { snapshots.push_back(p); });
     const TrainingResult result = TrainingLoop(options, control).run(trainer);
 
     ASSERT_GE(snapshots.size(), 12u);

@@ -64,4 +64,27 @@ model::TokenizerConfig tinyTrainerTokenizer() {
     return c;
 }
 
+train::TrainingOptions overfitOptions(int64_t steps, int64_t logEvery) {
+    train::TrainingOptions o;
+    o.batchSize = 4;
+    o.minFrames = 64;
+    o.steps = steps;
+    o.learningRate = 3e-3;
+    o.warmupSteps = 10;
+    o.decay = train::LearningRateDecay::Constant;
+    o.logEvery = logEvery;
+    o.validateEvery = steps;
+    o.validationBatches = 1;
+    o.threads = 2;
+    return o;
+}
+
+train::LoopControl quietLoop(std::filesystem::path folder, std::function<void(const train::TrainingProgress&)> onProgress) {
+    train::LoopControl c;
+    c.folder = std::move(folder);
+    c.console = nullptr;
+    c.onProgress = std::move(onProgress);
+    return c;
+}
+
 }  // namespace momask::test

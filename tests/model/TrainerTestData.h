@@ -1,12 +1,17 @@
 #pragma once
 // A small synthetic dataset for the trainer tests: the Bandai-like character (21 joints, D = 260)
 // walking, waving and moving in sinusoids, with captions, in train and val splits.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
 #include <memory>
 
 #include "engine/data/Dataset.h"
 #include "engine/features/FeatureCodec.h"
 #include "engine/model/TokenizerConfig.h"
 #include "engine/train/FeatureClips.h"
+#include "engine/train/TrainingLoop.h"
+#include "engine/train/TrainingOptions.h"
 
 namespace momask::test {
 
@@ -23,5 +28,13 @@ TrainerData trainerData(int frames = 64);
 
 // Width 32, code dim 16, K 32, scales {4, 2, 1} (16-frame unit), 64 frames, no dropout, for D = 260.
 model::TokenizerConfig tinyTrainerTokenizer();
+
+// An overfit-one-batch run on the four 64-frame train clips: batch 4, constant lr 3e-3 after 10
+// warm-up steps, a progress record every `logEvery` steps, one validation batch at the last step,
+// 2 threads.
+train::TrainingOptions overfitOptions(int64_t steps, int64_t logEvery);
+// A silent loop that checkpoints into `folder` and reports progress to `onProgress`.
+train::LoopControl quietLoop(std::filesystem::path folder,
+                             std::function<void(const train::TrainingProgress&)> onProgress = {});
 
 }  // namespace momask::test

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "TestData.h"
+#include "TrainerTestData.h"
 #include "engine/train/Checkpoint.h"
 #include "engine/util/Error.h"
 
@@ -67,12 +68,6 @@ TrainingOptions toyOptions() {
     return o;
 }
 
-LoopControl quiet(const std::filesystem::path& folder) {
-    LoopControl c;
-    c.folder = folder;
-    c.console = nullptr;
-    return c;
-}
 
 using test::errorOf;
 
@@ -81,7 +76,7 @@ TEST(TrainingLoop, LearnsValidatesAndKeepsLatestAndBestCheckpoints) {
     ToyTask task;
     const double before = task.validate().loss;
     std::vector<TrainingProgress> snapshots;
-    LoopControl control = quiet(dir);
+    LoopControl control = test::quietLoop(dir);
     control.onProgress = [&](const TrainingProgress& p) { snapshots.push_back(p); };
     const TrainingResult result = TrainingLoop(toyOptions(), control).run(task);
 
@@ -120,14 +115,14 @@ TEST(TrainingLoop, LearnsValidatesAndKeepsLatestAndBestCheckpoints) {
 
 TEST(TrainingLoop, ResumeContinuesExactlyAsAnUninterruptedRun) {
     ToyTask straight;
-    TrainingLoop(toyOptions(), quiet(test::scratchDir())).run(straight);
+    TrainingLoop(toyOptions(), test::quietLoop(test::scratchDir())).run(straight);
 
     const auto dir = test::scratchDir();
     std::atomic<bool> cancel{false};
     TrainingOptions options = toyOptions();
     options.logEvery = 1;
     ToyTask first;
-    LoopControl control = quiet(dir);
+    LoopControl control = test::quietLoop(dir);
     control.cancel = &cancel;
     control.onProgress = [&](const TrainingProgress& p) {
         if (p.step == 13) cancel = true;
@@ -138,7 +133,7 @@ TEST(TrainingLoop, ResumeContinuesExactlyAsAnUninterruptedRun) {
     EXPECT_EQ(readCheckpointState(stopped.latest).step, 13);   // the final checkpoint
 
     ToyTask resumed(8);   // fresh weights: everything comes from the checkpoint
-    LoopControl again = quiet(dir);
+    LoopControl again = test::quietLoop(dir);
     again.resume = true;
     const TrainingResult finished = TrainingLoop(options, again).run(resumed);
     EXPECT_EQ(finished.reason, StopReason::Completed);
@@ -151,17 +146,17 @@ TEST(TrainingLoop, RefusesToOverwriteOrResumeSomethingElse) {
     ToyTask task;
     TrainingOptions options = toyOptions();
     options.steps = 3;
-    TrainingLoop(options, quiet(dir)).run(task);
-    EXPECT_NE(errorOf([&] { TrainingLoop(options, quiet(dir)).run(task); }).find("a checkpoint exists (step 3)"),
+    TrainingLoop(options, test::quietLoop(dir)).run(task);
+    EXPECT_NE(errorOf([&] { TrainingLoop(options, test::quietLoop(dir)).run(task); }).find("a checkpoint exists (step 3)"),
               std::string::npos);
 
-    LoopControl resume = quiet(dir);
+    LoopControl resume = test::quietLoop(dir);
     resume.resume = true;
     ToyTask wider(9);
     const std::string mismatch = errorOf([&] { TrainingLoop(options, resume).run(wider); });
     EXPECT_NE(mismatch.find("model config differs from the checkpoint's at /width (checkpoint 8, now 9)"), std::string::npos)
         << mismatch;
-    LoopControl nothing = quiet(test::scratchDir());
+    LoopControl nothing = test::quietLoop(test::scratchDir());
     nothing.resume = true;
     EXPECT_NE(errorOf([&] { TrainingLoop(options, nothing).run(task); }).find("nothing to resume"), std::string::npos);
 }
@@ -172,7 +167,7 @@ TEST(TrainingLoop, TimeBudgetStopsWithACheckpointAndThreadsAreSet) {
     TrainingOptions options = toyOptions();
     options.minutes = 1e-9;
     options.threads = 1;
-    const TrainingResult result = TrainingLoop(options, quiet(dir)).run(task);
+    const TrainingResult result = TrainingLoop(options, test::quietLoop(dir)).run(task);
     EXPECT_EQ(result.reason, StopReason::TimeBudget);
     EXPECT_EQ(result.step, 0);
     EXPECT_TRUE(hasCheckpoint(result.latest));
@@ -182,7 +177,7 @@ TEST(TrainingLoop, TimeBudgetStopsWithACheckpointAndThreadsAreSet) {
 TEST(TrainingLoop, DivergenceIsAnErrorNamingTheStep) {
     ToyTask task;
     task.nanAtStep = 6;
-    const std::string message = errorOf([&] { TrainingLoop(toyOptions(), quiet(test::scratchDir())).run(task); });
+    const std::string message = errorOf([&] { TrainingLoop(toyOptions(), test::quietLoop(test::scratchDir())).run(task); });
     EXPECT_NE(message.find("toy training diverged at step 7"), std::string::npos) << message;
 }
 

@@ -69,19 +69,10 @@ TEST(TransformerTrainer, OverfitsOneBatchAndTrainsTheTextEncoderJointly) {
     EXPECT_GT(std::get<0>(torch::_unique(tokens)).numel(), 3);
     const torch::Tensor textBefore = f.text->encoder->embed_tokens->weight.clone();
 
-    TrainingOptions options = f.options;
-    options.steps = 150;
-    options.learningRate = 3e-3;
-    options.warmupSteps = 10;
-    options.decay = LearningRateDecay::Constant;
-    options.logEvery = 15;
-    options.validateEvery = 150;
+    const TrainingOptions options = test::overfitOptions(150, 15);   // f.options' batch, clips and threads
     std::vector<TrainingProgress> snapshots;
-    LoopControl control;
-    control.folder = test::scratchDir();
-    control.console = nullptr;
-    control.onProgress = [&](const TrainingProgress& p) { snapshots.push_back(p); };
-    TrainingLoop(options, control).run(trainer);
+    TrainingLoop(options, test::quietLoop(test::scratchDir(), [&](const TrainingProgress& p) { snapshots.push_back(p); }))
+        .run(trainer);
 
     ASSERT_EQ(snapshots.size(), 11u);
     const double first = snapshots.front().loss, last = snapshots[9].loss;
