@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
+#include <thread>
 
 #include <imgui.h>
 
@@ -13,7 +14,7 @@
 namespace momask::ui {
 namespace {
 
-constexpr float kLeftWidth = 300.0f, kRightWidth = 280.0f, kBottomHeight = 120.0f;   // pixels, before DPI scale
+constexpr float kLeftWidth = 340.0f, kRightWidth = 280.0f, kBottomHeight = 120.0f;   // pixels, before DPI scale
 constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoResize |
                                          ImGuiWindowFlags_NoBringToFrontOnFocus;
 
@@ -36,26 +37,70 @@ PanelRects layout() {
     return r;
 }
 
+int defaultGenerationThreads() {
+    const unsigned cores = std::thread::hardware_concurrency();
+    return cores > 1 ? static_cast<int>(cores) - 1 : 1;
+}
+
 }  // namespace
 
-StudioApp::StudioApp() : renderer_(std::make_unique<render::SceneRenderer>()) {}
+StudioApp::StudioApp(const StudioOptions& options)
+    : renderer_(std::make_unique<render::SceneRenderer>()),
+      job_(options.modelDir, options.generationThreads > 0 ? options.generationThreads : defaultGenerationThreads()) {}
+
+void StudioApp::showMotion(motion::Motion m, std::string name) {
+    positions_ = motion::jointPositions(m);
+    motion_ = std::move(m);
+    motionName_ = std::move(name);
+    playback_.setDuration(motion_->durationSeconds(), motion_->fps());
+    playback_.seek(0.0f);
+    playback_.setPlaying(true);
+    frameCharacter();
+}
 
 bool StudioApp::openBvh(const std::string& path) {
     try {
-        motion::Motion m = motion::readBvh(path);
-        positions_ = motion::jointPositions(m);
-        motion_ = std::move(m);
-        motionName_ = std::filesystem::path(path).filename().string();
-        playback_.setDuration(motion_->durationSeconds(), motion_->fps());
-        playback_.seek(0.0f);
-        playback_.setPlaying(true);
+        showMotion(motion::readBvh(path), std::filesystem::path(path).filename().string());
+        variants_.clear();
         std::snprintf(openPath_, sizeof openPath_, "%s", path.c_str());
-        frameCharacter();
         notifications_.push(Notifications::Kind::Info, "Opened " + motionName_);
         return true;
     } catch (const std::exception& e) {
         notifications_.push(Notifications::Kind::Error, e.what());
         return false;
+    }
+}
+
+bool StudioApp::startGeneration() {
+    if (!job_.start(promptPanel_.settings().request())) {
+        notifications_.push(Notifications::Kind::Error, "A generation is already running; cancel it first");
+        return false;
+    }
+    progressPanel_.reset();
+    seenState_ = job_.state();
+    return true;
+}
+
+void StudioApp::pollGeneration() {
+    progressPanel_.update(job_.progress());
+    const generate::JobState state = job_.state();
+    if (state == seenState_) return;
+    seenState_ = state;
+    if (state == generate::JobState::Finished) {
+        if (std::optional<generate::GenerationResult> result = job_.takeResult()) {
+            variants_ = std::move(result->motions);
+            variant_ = 0;
+            if (!variants_.empty()) showMotion(variants_[0].motion, "variant 1");
+            char text[160];
+            std::snprintf(text, sizeof text, "Generated %zu variant%s of %.1f s in %.0f ms", variants_.size(),
+                          variants_.size() == 1 ? "" : "s", variants_.empty() ? 0.0 : variants_[0].motion.durationSeconds(),
+                          result->timings.totalMs());
+            notifications_.push(Notifications::Kind::Info, text);
+        }
+    } else if (state == generate::JobState::Failed) {
+        notifications_.push(Notifications::Kind::Error, "Generation failed: " + job_.error());
+    } else if (state == generate::JobState::Cancelled) {
+        notifications_.push(Notifications::Kind::Info, "Generation cancelled; the previous motion is kept");
     }
 }
 
@@ -102,15 +147,42 @@ void StudioApp::drawMenu() {
     ImGui::EndMainMenuBar();
 }
 
+void StudioApp::drawGenerationSection() {
+    const bool busy = job_.busy();
+    const PromptPanel::Action action = promptPanel_.draw(busy, job_.maxSeconds());
+    if (action == PromptPanel::Action::Generate) startGeneration();
+    if (action == PromptPanel::Action::Cancel) job_.cancel();
+    const generate::JobState state = job_.state();
+    if (state != generate::JobState::Idle) ImGui::TextDisabled("%s", generate::jobStateName(state));
+    if (ImGui::CollapsingHeader("Decoding progress", ImGuiTreeNodeFlags_DefaultOpen)) progressPanel_.draw(variant_);
+}
+
+void StudioApp::drawVariants() {
+    if (variants_.size() < 2 || !ImGui::CollapsingHeader("Variants", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    for (size_t i = 0; i < variants_.size(); ++i) {
+        char label[32];
+        std::snprintf(label, sizeof label, "variant %zu", i + 1);
+        if (ImGui::RadioButton(label, variant_ == static_cast<int>(i)) && variant_ != static_cast<int>(i)) {
+            variant_ = static_cast<int>(i);
+            showMotion(variants_[i].motion, label);
+        }
+        if ((i + 1) % 4 != 0 && i + 1 < variants_.size()) ImGui::SameLine();
+    }
+}
+
 void StudioApp::drawLeftPanel() {
     const PanelRects r = layout();
     ImGui::SetNextWindowPos(r.leftPos);
     ImGui::SetNextWindowSize(r.leftSize);
-    ImGui::Begin("Motion", nullptr, kPanelFlags);
-    ImGui::TextUnformatted("Open a BVH file (or drop one on the window)");
-    ImGui::SetNextItemWidth(-1);
-    const bool enter = ImGui::InputText("##path", openPath_, sizeof openPath_, ImGuiInputTextFlags_EnterReturnsTrue);
-    if (ImGui::Button("Open") || enter) openBvh(openPath_);
+    ImGui::Begin("Generate", nullptr, kPanelFlags);
+    drawGenerationSection();
+    drawVariants();
+    if (ImGui::CollapsingHeader("Open BVH", ImGuiTreeNodeFlags_DefaultOpen)) {
+        ImGui::TextWrapped("A BVH file path (or drop a file on the window)");
+        ImGui::SetNextItemWidth(-1);
+        const bool enter = ImGui::InputText("##path", openPath_, sizeof openPath_, ImGuiInputTextFlags_EnterReturnsTrue);
+        if (ImGui::Button("Open") || enter) openBvh(openPath_);
+    }
     ImGui::End();
 }
 
@@ -186,6 +258,7 @@ void StudioApp::drawViewport() {
 }
 
 void StudioApp::frame(float dt, double now) {
+    pollGeneration();
     playback_.advance(dt);
     handleShortcuts();
     drawMenu();

@@ -26,6 +26,50 @@ struct Options {
     int frame = -1;
     std::string size = "1600x900";
     int quitAfterFrames = 0;
+    std::string model;
+    std::string prompt;
+    float seconds = 0.0f;
+    int seed = -1, steps = 0, variants = 0;
+    int screenshotAtStep = 0;
+};
+
+// When a scripted screenshot (--screenshot) may be taken: after a few frames (ImGui measures its
+// windows first), and with --prompt only once the generation has finished (or, with
+// --screenshot-at-step K, once the progress panel shows step K).
+class ScreenshotScript {
+public:
+    explicit ScreenshotScript(const Options& o) : o_(o) {}
+
+    // Called after each frame; true on the frame to capture.
+    bool due(momask::ui::StudioApp& app) {
+        ++frames_;
+        if (o_.screenshot.empty()) return false;
+        if (!o_.prompt.empty()) {
+            if (o_.screenshotAtStep > 0) return app.decodingProgress().stepsSeen() >= o_.screenshotAtStep;
+            const momask::generate::JobState state = app.generationState();
+            if (state == momask::generate::JobState::Loading || state == momask::generate::JobState::Running) return false;
+            if (!generated_) {
+                generated_ = true;
+                settledAt_ = frames_;
+                app.playback().setPlaying(false);
+                if (o_.frame >= 0) app.playback().seek(static_cast<float>(o_.frame) / app.playback().fps());
+            }
+        }
+        return settle();
+    }
+    bool failed(const momask::ui::StudioApp& app) const {
+        return !o_.prompt.empty() && o_.screenshotAtStep == 0 && app.generationState() != momask::generate::JobState::Finished;
+    }
+
+private:
+    bool settle() {
+        if (settledAt_ < 0) settledAt_ = frames_;
+        return frames_ - settledAt_ == kSettleFrames;
+    }
+    static constexpr int kSettleFrames = 3;
+    const Options& o_;
+    int frames_ = 0, settledAt_ = -1;
+    bool generated_ = false;
 };
 
 std::vector<std::string> g_dropped;   // paths dropped on the window, consumed by the loop
@@ -60,6 +104,14 @@ int main(int argc, char** argv) {
     cli.add_option("--frame", opt.frame, "frame to show (with --screenshot)");
     cli.add_option("--size", opt.size, "window size WxH in pixels");
     cli.add_option("--quit-after-frames", opt.quitAfterFrames, "exit after this many frames (for tests)");
+    cli.add_option("--model", opt.model, "model directory (default: the shipped one)");
+    cli.add_option("--prompt", opt.prompt, "generate this text at start (as the Generate button does)");
+    cli.add_option("--seconds", opt.seconds, "duration of the generated motion")->check(CLI::PositiveNumber);
+    cli.add_option("--seed", opt.seed, "random seed of the generation")->check(CLI::NonNegativeNumber);
+    cli.add_option("--steps", opt.steps, "decoding steps")->check(CLI::PositiveNumber);
+    cli.add_option("--variants", opt.variants, "motions generated together")->check(CLI::Range(1, 8));
+    cli.add_option("--screenshot-at-step", opt.screenshotAtStep, "with --prompt: capture once decoding reaches this step")
+        ->check(CLI::PositiveNumber);
     CLI11_PARSE(cli, argc, argv);
 
     int width = 1600, height = 900;
@@ -109,19 +161,27 @@ int main(int argc, char** argv) {
 
     int rc = 0;
     {
-        momask::ui::StudioApp app;
+        momask::ui::StudioApp app(momask::ui::StudioOptions{opt.model, 0});
         if (!opt.open.empty() && !app.openBvh(opt.open) && !opt.screenshot.empty()) rc = 1;
         if (opt.frame >= 0) {
             app.playback().setPlaying(false);
             app.playback().seek(static_cast<float>(opt.frame) / app.playback().fps());
         }
         if (!opt.screenshot.empty()) app.playback().setPlaying(false);
+        if (!opt.prompt.empty()) {
+            momask::ui::PromptSettings& s = app.promptSettings();
+            s.prompt = opt.prompt;
+            if (opt.seconds > 0) s.seconds = opt.seconds;
+            if (opt.seed >= 0) s.seed = opt.seed;
+            if (opt.steps > 0) s.steps = opt.steps;
+            if (opt.variants > 0) s.variants = opt.variants;
+            app.startGeneration();
+        }
+        ScreenshotScript script(opt);
 
         auto last = std::chrono::steady_clock::now();
         const auto start = last;
         int frames = 0;
-        // Screenshots render a few frames first so that ImGui has measured its windows.
-        const int screenshotFrame = 3;
         while (!glfwWindowShouldClose(window)) {
             glfwPollEvents();
             for (const std::string& path : g_dropped) app.openBvh(path);
@@ -142,11 +202,16 @@ int main(int argc, char** argv) {
             glClear(GL_COLOR_BUFFER_BIT);
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
             ++frames;
-            if (!opt.screenshot.empty() && frames == screenshotFrame) {
+            if (script.due(app)) {
                 try {
                     writeScreenshot(opt.screenshot, window);
                 } catch (const std::exception& e) {
                     std::fprintf(stderr, "momask-studio: error: %s\n", e.what());
+                    rc = 1;
+                }
+                if (script.failed(app)) {
+                    std::fprintf(stderr, "momask-studio: error: generation %s: %s\n",
+                                 momask::generate::jobStateName(app.generationState()), app.generation().error().c_str());
                     rc = 1;
                 }
                 glfwSetWindowShouldClose(window, GLFW_TRUE);

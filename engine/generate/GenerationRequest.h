@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/generate/MaskedDecoder.h"
+#include "engine/generate/DecodeOptions.h"
 #include "engine/motion/Motion.h"
 
 namespace momask::generate {

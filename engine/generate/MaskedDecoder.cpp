@@ -64,17 +64,6 @@ std::shared_ptr<const GenerationProgress> snapshot(const model::TokenLayout& lay
 
 }  // namespace
 
-void DecodeOptions::validate() const {
-    if (steps < 1) throw Error("decode option 'steps': must be >= 1, got " + std::to_string(steps));
-    if (!std::isfinite(guidanceScale)) throw Error("decode option 'guidance_scale': must be finite");
-    if (!(temperature > 0.0) || !std::isfinite(temperature)) {
-        throw Error("decode option 'temperature': must be > 0, got " + std::to_string(temperature));
-    }
-    if (!(topKRatio >= 0.0 && topKRatio < 1.0)) {
-        throw Error("decode option 'top_k_ratio': must be in [0, 1), got " + std::to_string(topKRatio));
-    }
-}
-
 MaskedDecoder::MaskedDecoder(model::MaskedTransformer model, DecodeOptions options)
     : model_(std::move(model)), options_(options) {
     options_.validate();

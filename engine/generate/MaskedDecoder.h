@@ -18,20 +18,12 @@
 #include <functional>
 #include <memory>
 
+#include "engine/generate/DecodeOptions.h"
 #include "engine/generate/GenerationProgress.h"
 #include "engine/model/MaskedTransformer.h"
 
 namespace momask::generate {
 
-struct DecodeOptions {
-    int steps = 16;              // L (released SnapMoGen eval cfg 16; paper 10)
-    double guidanceScale = 4.0;  // s (released eval cfg 4; paper 5); 1 = conditional only
-    double temperature = 1.0;    // > 0, divides the filtered logits before the Gumbel noise
-    double topKRatio = 0.9;      // in [0, 1): keep the top ceil((1 - ratio) K) logits per slot
-    uint64_t seed = 100039;      // released eval seed
-
-    void validate() const;  // throws momask::Error naming the option
-};
 
 // Shapes: B prompts, L text tokens, S slots (model config layout).
 struct DecodeRequest {
@@ -41,8 +33,6 @@ struct DecodeRequest {
     torch::Tensor keepMask;       // optional [B, S] bool: slots fixed from the start (valid slots only)
     torch::Tensor keepTokens;     // [B, S] int64 with codes < K where keepMask is true (required with keepMask)
 };
-
-enum class DecodeStatus { Completed, Cancelled };
 
 struct DecodeResult {
     DecodeStatus status = DecodeStatus::Completed;

@@ -86,3 +86,26 @@ TEST(Studio, BadFileIsAnErrorNotACrash) {
     EXPECT_NE(rc, 0) << "a screenshot of a broken file must report failure";
     EXPECT_TRUE(std::filesystem::exists(dir / "c.png")) << "the app must still render (and not crash)";
 }
+
+// The same path as the Generate button (StudioApp::startGeneration on the worker) with the shipped
+// default model: the generated figure is drawn in the viewport, it moves, and the progress panel
+// shows the finished decoding.
+TEST(Studio, GeneratesFromAPromptAndShowsTheMotion) {
+    const auto dir = momask::test::scratchDir();
+    const std::string gen = "--size 1280x720 --prompt 'a person walks forward' --seconds 3 --seed 2 ";
+    ASSERT_EQ(runStudio(gen + "--frame 0 --screenshot '" + (dir / "a.png").string() + "'", dir / "a.txt"), 0);
+    ASSERT_EQ(runStudio(gen + "--frame 60 --screenshot '" + (dir / "b.png").string() + "'", dir / "b.txt"), 0);
+    const Image a = loadPng(dir / "a.png"), b = loadPng(dir / "b.png");
+    ASSERT_EQ(a.width, 1280);
+    EXPECT_GT(figurePixels(a, 380, 40, 1000, 560), 200) << "no generated figure in the viewport";
+    EXPECT_GT(differingPixels(a, b), 100) << "frames 0 and 60 of a generated walk look the same";
+}
+
+TEST(Studio, MissingModelIsANotificationNotACrash) {
+    const auto dir = momask::test::scratchDir();
+    const int rc = runStudio("--model '" + (dir / "none").string() + "' --prompt 'a person waves' --screenshot '" +
+                                 (dir / "c.png").string() + "'",
+                             dir / "log.txt");
+    EXPECT_NE(rc, 0) << "a scripted generation that fails must report failure";
+    EXPECT_TRUE(std::filesystem::exists(dir / "c.png")) << "the app must still render";
+}

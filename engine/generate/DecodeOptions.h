@@ -1,0 +1,20 @@
+#pragma once
+// The knobs of masked decoding (spec §4) and how a decode ended. Plain values, no torch: the app's
+// panels and job queue use them without including libtorch.
+#include <cstdint>
+
+namespace momask::generate {
+
+struct DecodeOptions {
+    int steps = 16;              // L (released SnapMoGen eval cfg 16; paper 10)
+    double guidanceScale = 4.0;  // s (released eval cfg 4; paper 5); 1 = conditional only
+    double temperature = 1.0;    // > 0, divides the filtered logits before the Gumbel noise
+    double topKRatio = 0.9;      // in [0, 1): keep the top ceil((1 - ratio) K) logits per slot
+    uint64_t seed = 100039;      // released eval seed
+
+    void validate() const;  // throws momask::Error naming the option
+};
+
+enum class DecodeStatus { Completed, Cancelled };
+
+}  // namespace momask::generate
