@@ -1,17 +1,26 @@
 # momask_engine: everything that is not pixels. No OpenGL, GLFW or ImGui here.
 # Each room is globbed so that adding a file needs no CMake edit.
-#   momask_engine  motion/ features/ data/ eval/ util/ (no libtorch: fast to build, used everywhere)
+#   momask_engine  motion/ features/ data/ eval/ util/ character/ (no libtorch: fast to build, used everywhere)
 #   momask_model   model/ train/ generate/        (libtorch; <torch/torch.h> as a precompiled header)
 file(GLOB MOMASK_ENGINE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/motion/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/features/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/data/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/eval/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/character/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/util/*.cpp)
+
+# tinygltf (Debian libtinygltf-dev) for glTF I/O in character/. Used header-only: the implementation
+# is compiled once, in character/TinyGltf.cpp, without stb_image (images are skipped), so we need only
+# the header from the TinyGLTF::TinyGLTF package, not its shared library (which pulls in libstb).
+# tiny_gltf.h stays out of our headers.
+find_package(TinyGLTF REQUIRED)
+get_target_property(MOMASK_TINYGLTF_INCLUDE TinyGLTF::TinyGLTF INTERFACE_INCLUDE_DIRECTORIES)
 
 add_library(momask_engine STATIC ${MOMASK_ENGINE_SOURCES})
 target_include_directories(momask_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(momask_engine PUBLIC glm::glm nlohmann_json::nlohmann_json PRIVATE momask_warnings)
+target_include_directories(momask_engine SYSTEM PRIVATE ${MOMASK_TINYGLTF_INCLUDE})
 target_compile_definitions(momask_engine PUBLIC GLM_FORCE_CTOR_INIT GLM_ENABLE_EXPERIMENTAL)
 
 file(GLOB MOMASK_MODEL_SOURCES CONFIGURE_DEPENDS

@@ -34,14 +34,21 @@ void SceneRenderer::render(Framebuffer& target, const OrbitCamera& camera, const
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
     const float aspect = static_cast<float>(target.width()) / static_cast<float>(target.height());
-    lines_.use();
-    lines_.set("viewProjection", camera.projection(aspect) * camera.view());
-    lines_.set("viewportSize", glm::vec2(target.width(), target.height()));
-
+    const glm::mat4 viewProjection = camera.projection(aspect) * camera.view();
+    auto useLines = [&] {
+        lines_.use();
+        lines_.set("viewProjection", viewProjection);
+        lines_.set("viewportSize", glm::vec2(target.width(), target.height()));
+    };
+    useLines();
     batch_.clear();
     addGrid(camera.target);
     lines_.set("lineWidth", 1.0f);
     batch_.draw();
+
+    shadows_.draw(viewProjection, content.shadows);
+    if (character_ && !content.characterSkinning.empty()) character_->draw(viewProjection, camera.eye(), content.characterSkinning);
+    useLines();
 
     batch_.clear();
     for (size_t i = 1; i < content.trail.size(); ++i)
@@ -54,14 +61,24 @@ void SceneRenderer::render(Framebuffer& target, const OrbitCamera& camera, const
     lines_.set("lineWidth", 2.0f);
     batch_.draw();
 
-    batch_.clear();
-    for (const StickPose& figure : content.figures)
-        for (size_t j = 0; j < figure.positions.size(); ++j)
-            if (figure.parents[j] >= 0) batch_.add(figure.positions[figure.parents[j]], figure.positions[j], figure.color);
-    lines_.set("lineWidth", 4.0f);
-    batch_.draw();
-
+    drawFigures(content, false);
+    glDisable(GL_DEPTH_TEST);
+    drawFigures(content, true);
+    glEnable(GL_DEPTH_TEST);
     Framebuffer::unbind();
 }
+
+void SceneRenderer::drawFigures(const SceneContent& content, bool onTop) {
+    batch_.clear();
+    for (const StickPose& figure : content.figures) {
+        if (figure.onTop != onTop) continue;
+        for (size_t j = 0; j < figure.positions.size(); ++j)
+            if (figure.parents[j] >= 0) batch_.add(figure.positions[figure.parents[j]], figure.positions[j], figure.color);
+    }
+    lines_.set("lineWidth", onTop ? 3.0f : 4.0f);
+    batch_.draw();
+}
+
+void SceneRenderer::setCharacter(const character::SkinnedMesh& mesh) { character_ = std::make_unique<SkinnedMeshRenderer>(mesh); }
 
 }  // namespace momask::render

@@ -2,6 +2,7 @@
 # Installs every Debian 12 package MoMask Studio needs. Safe to re-run: only missing packages are
 # installed, and nothing is fetched when all are present. Needs root (or sudo) when something is missing.
 set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
 
 packages=(
   build-essential cmake ninja-build ccache pkg-config
@@ -37,3 +38,13 @@ case "$blas" in
   *openblas*) ;;
   *) echo "setup: warning: libblas.so.3 resolves to '$blas', not OpenBLAS; model code will be slow" >&2 ;;
 esac
+
+# Khronos' glTF validator (npm; the tests validate every .glb we write with it). Pinned; installed
+# into build/tools. Without network the glTF validation tests skip with a message.
+validator_version=2.0.0-dev.3.10
+if [ ! -f "$root/build/tools/node_modules/gltf-validator/package.json" ]; then
+  echo "setup: installing gltf-validator $validator_version into build/tools"
+  mkdir -p "$root/build/tools"
+  npm install --silent --no-audit --no-fund --prefix "$root/build/tools" "gltf-validator@$validator_version" >/dev/null 2>&1 ||
+    echo "setup: warning: could not install gltf-validator from npm; glTF validation tests will skip" >&2
+fi

@@ -14,13 +14,22 @@ if(EXISTS "${MOMASK_SHARED_DATA}/extract.sh")
     message(WARNING "could not unpack ${MOMASK_SHARED_DATA}; data tests will skip")
   endif()
 endif()
-set(MOMASK_TEST_ENV "MOMASK_MOCAP_DIR=${MOMASK_MOCAP_DIR};MOMASK_TEST_TMP=${CMAKE_BINARY_DIR}/test-tmp")
+# Where the tests find things (TestData.h): compiled in, because gtest_discover_tests passes only the
+# first entry of a list-valued ENVIRONMENT property. The environment variables of the same names
+# override them. Khronos' glTF validator: scripts/gltf-validate.js on the npm package that
+# scripts/setup.sh installs into build/tools.
+set(MOMASK_TEST_LOCATIONS
+    MOMASK_MOCAP_DIR_DEFAULT="${MOMASK_MOCAP_DIR}" MOMASK_TEST_TMP_DEFAULT="${CMAKE_BINARY_DIR}/test-tmp"
+    MOMASK_ASSETS_DIR_DEFAULT="${PROJECT_SOURCE_DIR}/assets"
+    MOMASK_GLTF_VALIDATOR_DEFAULT="${PROJECT_SOURCE_DIR}/scripts/gltf-validate.js"
+    MOMASK_NODE_MODULES_DEFAULT="${CMAKE_BINARY_DIR}/tools/node_modules")
 
 # Shared fixtures: scratch folders, the mocap location, synthetic motions made in code.
 set(TEST_SUPPORT_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/TestData.cpp ${CMAKE_CURRENT_SOURCE_DIR}/engine/SyntheticMotion.cpp)
 add_library(momask_test_support STATIC ${TEST_SUPPORT_SOURCES})
 target_include_directories(momask_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(momask_test_support PUBLIC GTest::gtest momask_engine)
+target_compile_definitions(momask_test_support PRIVATE ${MOMASK_TEST_LOCATIONS})
 
 # One test executable per room; tests/<room>/*.cpp are globbed.
 function(momask_test_suite room)
@@ -31,8 +40,7 @@ function(momask_test_suite room)
   endif()
   add_executable(${room}_tests ${sources})
   target_link_libraries(${room}_tests PRIVATE ${ARGN} momask_test_support GTest::gtest_main momask_warnings)
-  gtest_discover_tests(${room}_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "${MOMASK_TEST_ENV}")
+  gtest_discover_tests(${room}_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 endfunction()
 
 momask_test_suite(engine momask_engine)

@@ -13,6 +13,16 @@ std::optional<std::filesystem::path> mocapDir();
 std::filesystem::path scratchDir();
 // The message of the momask::Error that `action` throws, or "(no error)" when it throws none.
 std::string errorOf(const std::function<void()>& action);
+// The source tree's assets/ folder (the shipped model and character).
+std::filesystem::path assetsDir();
+
+// Khronos' glTF validator on one file (scripts/gltf-validate.js with the npm package from
+// scripts/setup.sh), or nullopt when node or the package is missing.
+struct GltfValidation {
+    bool clean = false;    // no errors and no warnings
+    std::string report;    // the validator's summary line and messages
+};
+std::optional<GltfValidation> validateGltf(const std::filesystem::path& file);
 
 }  // namespace momask::test
 
@@ -21,3 +31,11 @@ std::string errorOf(const std::function<void()>& action);
     const auto var##_opt = ::momask::test::mocapDir();                                              \
     if (!var##_opt) GTEST_SKIP() << "needs ../shared/data (real mocap); not present on this machine"; \
     const std::filesystem::path var = *var##_opt
+
+// Validates `file` with Khronos' glTF validator, or skips the test with a message where it is absent.
+#define MOMASK_EXPECT_VALID_GLTF(file)                                                                        \
+    do {                                                                                                      \
+        const auto validation = ::momask::test::validateGltf(file);                                           \
+        if (!validation) GTEST_SKIP() << "needs Khronos' gltf-validator (npm; scripts/setup.sh installs it)"; \
+        EXPECT_TRUE(validation->clean) << validation->report;                                                 \
+    } while (0)

@@ -45,17 +45,17 @@ int defaultGenerationThreads() {
 }  // namespace
 
 StudioApp::StudioApp(const StudioOptions& options)
-    : renderer_(std::make_unique<render::SceneRenderer>()),
+    : viewport_(notifications_),
       job_(options.modelDir, options.generationThreads > 0 ? options.generationThreads : defaultGenerationThreads()) {}
 
 void StudioApp::showMotion(motion::Motion m, std::string name) {
-    positions_ = motion::jointPositions(m);
-    motion_ = std::move(m);
+    track_.emplace(std::move(m));
     motionName_ = std::move(name);
-    playback_.setDuration(motion_->durationSeconds(), motion_->fps());
+    playback_.setDuration(track_->motion().durationSeconds(), track_->motion().fps());
     playback_.seek(0.0f);
     playback_.setPlaying(true);
-    frameCharacter();
+    viewport_.setTrack(&*track_);
+    viewport_.frameCharacter(0);
 }
 
 bool StudioApp::openBvh(const std::string& path) {
@@ -104,28 +104,6 @@ void StudioApp::pollGeneration() {
     }
 }
 
-void StudioApp::frameCharacter() {
-    if (positions_.empty()) return;
-    glm::vec3 lo(1e9f), hi(-1e9f);
-    for (const glm::vec3& p : positions_[playback_.frame()]) {
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-    }
-    camera_.frame(lo, hi);
-}
-
-render::SceneContent StudioApp::sceneAt(int frame) const {
-    render::SceneContent scene;
-    if (!motion_ || positions_.empty()) return scene;
-    render::StickPose figure;
-    figure.positions = positions_[frame];
-    for (int j = 0; j < motion_->jointCount(); ++j) figure.parents.push_back(motion_->skeleton().parent(j));
-    scene.figures.push_back(std::move(figure));
-    if (showTrail_)
-        for (const auto& pose : positions_) scene.trail.push_back({pose[0].x, 0.0f, pose[0].z});
-    return scene;
-}
-
 void StudioApp::handleShortcuts() {
     const ImGuiIO& io = ImGui::GetIO();
     if (io.WantTextInput) return;
@@ -133,15 +111,20 @@ void StudioApp::handleShortcuts() {
     if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow))) playback_.step(1);
     if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow))) playback_.step(-1);
     // ImGui 1.86 names only a few letter keys (not F); the GLFW backend indexes keys by GLFW codes, which are ASCII for letters.
-    if (ImGui::IsKeyPressed('F')) frameCharacter();
+    if (ImGui::IsKeyPressed('F')) viewport_.frameCharacter(playback_.frame());
 }
 
 void StudioApp::drawMenu() {
     if (!ImGui::BeginMainMenuBar()) return;
     if (ImGui::BeginMenu("View")) {
-        ImGui::MenuItem("Follow character", nullptr, &followCharacter_);
-        ImGui::MenuItem("Root trail", nullptr, &showTrail_);
-        if (ImGui::MenuItem("Frame character", "F")) frameCharacter();
+        ViewOptions& o = viewport_.options();
+        ImGui::MenuItem("Character", nullptr, &o.character);
+        ImGui::MenuItem("Stick figure", nullptr, &o.figure);
+        ImGui::MenuItem("Side by side", nullptr, &o.sideBySide);
+        ImGui::MenuItem("Follow character", nullptr, &o.follow);
+        ImGui::MenuItem("Root trail", nullptr, &o.trail);
+        ImGui::MenuItem("Foot contacts", nullptr, &o.contacts);
+        if (ImGui::MenuItem("Frame character", "F")) viewport_.frameCharacter(playback_.frame());
         ImGui::EndMenu();
     }
     ImGui::EndMainMenuBar();
@@ -191,16 +174,15 @@ void StudioApp::drawRightPanel() {
     ImGui::SetNextWindowPos(r.rightPos);
     ImGui::SetNextWindowSize(r.rightSize);
     ImGui::Begin("Properties", nullptr, kPanelFlags);
-    if (motion_) {
+    if (track_) {
+        const motion::Motion& m = track_->motion();
         ImGui::Text("%s", motionName_.c_str());
-        ImGui::Text("%d joints, %d frames at %.0f fps", motion_->jointCount(), motion_->frameCount(), motion_->fps());
-        ImGui::Text("%.2f s", motion_->durationSeconds());
+        ImGui::Text("%d joints, %d frames at %.0f fps", m.jointCount(), m.frameCount(), m.fps());
+        ImGui::Text("%.2f s", m.durationSeconds());
     } else {
         ImGui::TextDisabled("No motion loaded");
     }
-    ImGui::Separator();
-    ImGui::Checkbox("Follow character", &followCharacter_);
-    ImGui::Checkbox("Root trail", &showTrail_);
+    viewport_.drawProperties();
     ImGui::End();
 }
 
@@ -227,32 +209,13 @@ void StudioApp::drawBottomPanel() {
     ImGui::End();
 }
 
-void StudioApp::handleViewportMouse() {
-    const ImGuiIO& io = ImGui::GetIO();
-    if (!ImGui::IsItemHovered()) return;
-    const float h = std::max(1.0f, ImGui::GetItemRectSize().y);
-    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) camera_.orbit(-io.MouseDelta.x * 0.01f, io.MouseDelta.y * 0.01f);
-    if (ImGui::IsMouseDragging(ImGuiMouseButton_Middle) || ImGui::IsMouseDragging(ImGuiMouseButton_Right))
-        camera_.pan(io.MouseDelta.x / h, io.MouseDelta.y / h);
-    if (io.MouseWheel != 0.0f) camera_.zoom(io.MouseWheel > 0 ? 0.9f : 1.0f / 0.9f);
-}
-
 void StudioApp::drawViewport() {
     const PanelRects r = layout();
     ImGui::SetNextWindowPos(r.viewPos);
     ImGui::SetNextWindowSize(r.viewSize);
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
     ImGui::Begin("Viewport", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
-    const ImVec2 avail = ImGui::GetContentRegionAvail();
-    const float scale = ImGui::GetIO().DisplayFramebufferScale.x;
-    viewportTarget_.resize(static_cast<int>(avail.x * scale), static_cast<int>(avail.y * scale));
-    if (followCharacter_ && !positions_.empty()) {
-        const glm::vec3 root = positions_[playback_.frame()][0];
-        camera_.target = glm::vec3(root.x, camera_.target.y, root.z);
-    }
-    renderer_->render(viewportTarget_, camera_, sceneAt(playback_.frame()));
-    ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(viewportTarget_.colorTexture())), avail, ImVec2(0, 1), ImVec2(1, 0));
-    handleViewportMouse();
+    viewport_.draw(playback_.frame());
     ImGui::End();
     ImGui::PopStyleVar();
 }

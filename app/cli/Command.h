@@ -12,5 +12,6 @@ void addTrainCommands(CLI::App& app);
 void addGenerateCommands(CLI::App& app);
 void addBenchCommands(CLI::App& app);
 void addEvalCommands(CLI::App& app);
+void addCharacterCommands(CLI::App& app);
 
 }  // namespace momask::cli

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
     momask::cli::addGenerateCommands(app);
     momask::cli::addBenchCommands(app);
     momask::cli::addEvalCommands(app);
+    momask::cli::addCharacterCommands(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -31,6 +31,9 @@ struct Options {
     float seconds = 0.0f;
     int seed = -1, steps = 0, variants = 0;
     int screenshotAtStep = 0;
+    std::string character;
+    float characterUnits = 100.0f;
+    bool overlay = false;
 };
 
 // When a scripted screenshot (--screenshot) may be taken: after a few frames (ImGui measures its
@@ -110,6 +113,11 @@ int main(int argc, char** argv) {
     cli.add_option("--seed", opt.seed, "random seed of the generation")->check(CLI::NonNegativeNumber);
     cli.add_option("--steps", opt.steps, "decoding steps")->check(CLI::PositiveNumber);
     cli.add_option("--variants", opt.variants, "motions generated together")->check(CLI::Range(1, 8));
+    cli.add_option("--character", opt.character, "a skinned .glb/.gltf character to drive instead of the default")
+        ->check(CLI::ExistingFile);
+    cli.add_option("--character-units", opt.characterUnits, "centimetres per unit of --character (glTF: metres = 100)")
+        ->check(CLI::PositiveNumber);
+    cli.add_flag("--overlay", opt.overlay, "draw the stick figure over the character instead of beside it");
     cli.add_option("--screenshot-at-step", opt.screenshotAtStep, "with --prompt: capture once decoding reaches this step")
         ->check(CLI::PositiveNumber);
     CLI11_PARSE(cli, argc, argv);
@@ -162,6 +170,7 @@ int main(int argc, char** argv) {
     int rc = 0;
     {
         momask::ui::StudioApp app(momask::ui::StudioOptions{opt.model, 0});
+        if (!opt.character.empty() && !app.viewport().loadCharacter(opt.character, opt.characterUnits) && !opt.screenshot.empty()) rc = 1;
         if (!opt.open.empty() && !app.openBvh(opt.open) && !opt.screenshot.empty()) rc = 1;
         if (opt.frame >= 0) {
             app.playback().setPlaying(false);
@@ -177,6 +186,7 @@ int main(int argc, char** argv) {
             if (opt.variants > 0) s.variants = opt.variants;
             app.startGeneration();
         }
+        if (opt.overlay) app.viewport().options().sideBySide = false;
         ScreenshotScript script(opt);
 
         auto last = std::chrono::steady_clock::now();

@@ -1,6 +1,7 @@
 #include "engine/model/MotionModel.h"
 
 #include "engine/model/TensorIO.h"
+#include "engine/util/AssetPaths.h"
 #include "engine/util/Error.h"
 
 namespace momask::model {
@@ -109,11 +110,6 @@ fs::path defaultModelDirectory(const fs::path& executableDir) {
                 " exists; give --model DIR (a model directory made by `momask train`)");
 }
 
-fs::path executableDirectory() {
-    std::error_code error;
-    const fs::path exe = fs::read_symlink("/proc/self/exe", error);
-    if (error) throw Error(std::string("cannot find the running executable (/proc/self/exe): ") + error.message());
-    return exe.parent_path();
-}
+fs::path executableDirectory() { return momask::executableDirectory(); }
 
 }  // namespace momask::model

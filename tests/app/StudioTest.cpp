@@ -9,6 +9,8 @@
 
 #include "TestData.h"
 #include "engine/SyntheticMotion.h"
+#include "engine/character/CharacterBuilder.h"
+#include "engine/character/GltfWriter.h"
 #include "engine/motion/Bvh.h"
 
 namespace {
@@ -45,6 +47,17 @@ int figurePixels(const Image& img, int x0, int y0, int x1, int y1) {
     return n;
 }
 
+// Pixels of the mannequin's light grey-blue (brighter than the grid, not orange) inside a rectangle.
+int characterPixels(const Image& img, int x0, int y0, int x1, int y1) {
+    int n = 0;
+    for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) {
+            const unsigned char* p = img.at(x, y);
+            if (p[0] > 150 && p[1] > 150 && p[2] > 150 && std::abs(p[0] - p[2]) < 45) ++n;
+        }
+    return n;
+}
+
 int differingPixels(const Image& a, const Image& b) {
     int n = 0;
     for (size_t i = 0; i + 2 < a.rgb.size(); i += 3)
@@ -71,6 +84,7 @@ TEST(Studio, ScreenshotShowsTheFigureAndItMoves) {
     ASSERT_EQ(a.height, 720);
     // The viewport is the centre of the window, between the side panels and above the timeline.
     EXPECT_GT(figurePixels(a, 320, 40, 960, 560), 200) << "no stick figure drawn in the viewport";
+    EXPECT_GT(characterPixels(a, 320, 40, 960, 560), 3000) << "no skinned character drawn in the viewport";
     EXPECT_GT(differingPixels(a, b), 100) << "frames 0 and 45 of a walk look the same";
 }
 
@@ -98,6 +112,7 @@ TEST(Studio, GeneratesFromAPromptAndShowsTheMotion) {
     const Image a = loadPng(dir / "a.png"), b = loadPng(dir / "b.png");
     ASSERT_EQ(a.width, 1280);
     EXPECT_GT(figurePixels(a, 380, 40, 1000, 560), 200) << "no generated figure in the viewport";
+    EXPECT_GT(characterPixels(a, 380, 40, 1000, 560), 3000) << "no skinned character for the generated motion";
     EXPECT_GT(differingPixels(a, b), 100) << "frames 0 and 60 of a generated walk look the same";
 }
 
@@ -108,4 +123,31 @@ TEST(Studio, MissingModelIsANotificationNotACrash) {
                              dir / "log.txt");
     EXPECT_NE(rc, 0) << "a scripted generation that fails must report failure";
     EXPECT_TRUE(std::filesystem::exists(dir / "c.png")) << "the app must still render";
+}
+
+// A user's skinned glTF character (here a CMU-layout mannequin in metres, written by our glTF
+// writer) is driven by a Bandai-layout motion through the guessed joint mapping.
+TEST(Studio, UserGltfCharacterFollowsTheMotion) {
+    const auto dir = momask::test::scratchDir();
+    const auto bandai = momask::test::bandaiLikeCharacter();
+    momask::motion::writeBvh(momask::test::walkingMotion(bandai, 90, 30.0f), dir / "walk.bvh");
+    momask::character::writeGlb(momask::character::buildCharacter(momask::test::cmuLikeCharacter().skeleton), dir / "cmu.glb");
+    const std::string open = "--open '" + (dir / "walk.bvh").string() + "' --character '" + (dir / "cmu.glb").string() +
+                             "' --overlay --size 1280x720 ";
+    ASSERT_EQ(runStudio(open + "--frame 0 --screenshot '" + (dir / "a.png").string() + "'", dir / "a.txt"), 0);
+    ASSERT_EQ(runStudio(open + "--frame 40 --screenshot '" + (dir / "b.png").string() + "'", dir / "b.txt"), 0);
+    const Image a = loadPng(dir / "a.png"), b = loadPng(dir / "b.png");
+    EXPECT_GT(characterPixels(a, 320, 40, 960, 560), 3000) << "the user's character is not drawn";
+    EXPECT_GT(differingPixels(a, b), 300) << "the user's character does not move with the walk";
+}
+
+TEST(Studio, BrokenCharacterFileIsAnErrorNotACrash) {
+    const auto dir = momask::test::scratchDir();
+    std::FILE* f = std::fopen((dir / "broken.glb").c_str(), "w");
+    std::fputs("glTF not really", f);
+    std::fclose(f);
+    const int rc = runStudio("--character '" + (dir / "broken.glb").string() + "' --screenshot '" + (dir / "c.png").string() + "'",
+                             dir / "log.txt");
+    EXPECT_NE(rc, 0);
+    EXPECT_TRUE(std::filesystem::exists(dir / "c.png"));
 }

@@ -1,0 +1,119 @@
+#include "engine/character/StandingPose.h"
+
+#include <cmath>
+
+#include "engine/motion/ForwardKinematics.h"
+#include "engine/util/Error.h"
+
+namespace momask::character {
+namespace {
+
+using R = BodyRole;
+constexpr int idx(BodyRole r) { return static_cast<int>(r); }
+
+glm::quat shortestArc(const glm::vec3& a, const glm::vec3& b) {
+    const float d = glm::dot(a, b);
+    if (d > 1.0f - 1e-6f) return glm::quat(1, 0, 0, 0);
+    if (d < -1.0f + 1e-6f) {
+        glm::vec3 axis = glm::cross(glm::vec3(0, 0, 1), a);
+        if (glm::length(axis) < 1e-3f) axis = glm::cross(glm::vec3(0, 1, 0), a);
+        return glm::angleAxis(glm::pi<float>(), glm::normalize(axis));
+    }
+    return glm::normalize(glm::quat(1.0f + d, glm::cross(a, b)));
+}
+
+// World rotation turning frame (a - b, rest of a + b) of `from` onto the same of `to`.
+glm::quat turnFrames(const glm::vec3& fromA, const glm::vec3& fromB, const glm::vec3& toA, const glm::vec3& toB) {
+    auto frame = [](const glm::vec3& a, const glm::vec3& b) {
+        const glm::vec3 x = glm::normalize(a - b), s = a + b;
+        const glm::vec3 y = glm::normalize(s - glm::dot(s, x) * x);
+        return glm::mat3(x, y, glm::cross(x, y));
+    };
+    return glm::normalize(glm::quat_cast(frame(toA, toB) * glm::transpose(frame(fromA, fromB))));
+}
+
+struct Target {
+    R role;
+    R child;          // the bone runs from role to child
+    glm::vec3 dir;    // ideal world direction
+};
+
+}  // namespace
+
+BodyRoleMap skeletonRoles(const motion::Skeleton& skeleton) {
+    std::vector<std::string> names;
+    std::vector<int> parents;
+    for (const motion::Joint& j : skeleton.joints()) names.push_back(j.name), parents.push_back(j.parent);
+    const std::vector<glm::vec3> rest = motion::forwardKinematics(motion::Motion(skeleton, 1, 30.0f), 0).positions;
+    return guessBodyRoles(names, parents, rest).roles;
+}
+
+std::vector<glm::quat> standingPose(const motion::Skeleton& skeleton, const BodyRoleMap& roles, const std::vector<glm::quat>& example) {
+    const int joints = skeleton.jointCount();
+    if (!example.empty() && static_cast<int>(example.size()) != joints)
+        throw Error("standing pose: the example has " + std::to_string(example.size()) + " rotations for " + std::to_string(joints) + " joints");
+    if (roles[idx(R::Hips)] < 0) throw Error("standing pose: no joint of the skeleton is recognised as the hips");
+    std::vector<glm::quat> local = example.empty() ? std::vector<glm::quat>(joints, glm::quat(1, 0, 0, 0)) : example;
+
+    const float out = glm::radians(25.0f), footDown = glm::radians(30.0f);
+    const glm::vec3 up(0, 1, 0), down(0, -1, 0);
+    const glm::vec3 armL(std::sin(out), -std::cos(out), 0), armR(-std::sin(out), -std::cos(out), 0);
+    const glm::vec3 foot(0, -std::sin(footDown), std::cos(footDown));
+    const std::vector<Target> targets = {
+        {R::Spine, R::Chest, up}, {R::Neck, R::Head, up},
+        {R::ShoulderL, R::UpperArmL, {1, 0, 0}}, {R::UpperArmL, R::LowerArmL, armL}, {R::LowerArmL, R::HandL, armL},
+        {R::ShoulderR, R::UpperArmR, {-1, 0, 0}}, {R::UpperArmR, R::LowerArmR, armR}, {R::LowerArmR, R::HandR, armR},
+        {R::UpperLegL, R::LowerLegL, down}, {R::LowerLegL, R::FootL, down}, {R::FootL, R::ToesL, foot},
+        {R::UpperLegR, R::LowerLegR, down}, {R::LowerLegR, R::FootR, down}, {R::FootR, R::ToesR, foot}};
+
+    // Positions of joints in the current pose (root at the origin), recomputed after each change:
+    // the skeleton is small, so clarity wins over incremental updates.
+    auto posed = [&] {
+        motion::Motion m(skeleton, 1, 30.0f);
+        for (int j = 0; j < joints; ++j) m.localRotation(0, j) = local[j];
+        m.rootPosition(0) = glm::vec3(0.0f);
+        return motion::forwardKinematics(m, 0);
+    };
+    // Applies a world-space turn to joint j, keeping its children's world rotations relative to it.
+    auto turn = [&](int j, const glm::quat& world) {
+        const motion::GlobalPose g = posed();
+        const glm::quat parent = skeleton.parent(j) >= 0 ? g.orientations[skeleton.parent(j)] : glm::quat(1, 0, 0, 0);
+        local[j] = glm::normalize(glm::inverse(parent) * world * g.orientations[j]);
+    };
+    auto at = [&](const motion::GlobalPose& g, R r) { return g.positions[roles[idx(r)]]; };
+    auto has = [&](std::initializer_list<R> rs) {
+        for (R r : rs)
+            if (roles[idx(r)] < 0) return false;
+        return true;
+    };
+
+    if (has({R::Spine, R::UpperLegL, R::UpperLegR})) {   // hips: spine up, legs' left-right axis +X
+        const motion::GlobalPose g = posed();
+        const glm::vec3 spine = glm::normalize(at(g, R::Spine) - at(g, R::Hips));
+        const glm::vec3 lateral = at(g, R::UpperLegL) - at(g, R::UpperLegR);
+        turn(roles[idx(R::Hips)], turnFrames(spine + 0.5f * lateral / glm::length(lateral), spine - 0.5f * lateral / glm::length(lateral),
+                                             up + glm::vec3(0.5f, 0, 0), up - glm::vec3(0.5f, 0, 0)));
+    }
+    if (has({R::Chest, R::Neck, R::ShoulderL, R::ShoulderR})) {   // chest: neck up, shoulders' axis +X
+        const motion::GlobalPose g = posed();
+        const glm::vec3 neck = glm::normalize(at(g, R::Neck) - at(g, R::Chest));
+        glm::vec3 lateral = at(g, R::ShoulderL) - at(g, R::ShoulderR);
+        lateral /= std::max(glm::length(lateral), 1e-6f);
+        turn(roles[idx(R::Chest)], turnFrames(neck + 0.5f * lateral, neck - 0.5f * lateral, up + glm::vec3(0.5f, 0, 0),
+                                              up - glm::vec3(0.5f, 0, 0)));
+    }
+    for (const Target& t : targets) {   // parents before children: the list runs down each chain
+        if (!has({t.role, t.child})) continue;
+        const motion::GlobalPose g = posed();
+        const glm::vec3 bone = at(g, t.child) - at(g, t.role);
+        if (glm::length(bone) < 1e-6f) continue;
+        turn(roles[idx(t.role)], shortestArc(glm::normalize(bone), glm::normalize(t.dir)));
+    }
+    if (has({R::Chest, R::Neck}) && !has({R::ShoulderL, R::ShoulderR})) {
+        const motion::GlobalPose g = posed();
+        turn(roles[idx(R::Chest)], shortestArc(glm::normalize(at(g, R::Neck) - at(g, R::Chest)), up));
+    }
+    return local;
+}
+
+}  // namespace momask::character

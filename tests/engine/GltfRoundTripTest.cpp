@@ -1,0 +1,274 @@
+// glTF 2.0 I/O: writeGlb -> readGltf round trips, the animation as tinygltf sees it, bad files,
+// and the Khronos skinned samples in ../shared/data/gltf-samples (skipped where absent).
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+
+#include <gtest/gtest.h>
+
+#define TINYGLTF_NO_STB_IMAGE
+#define TINYGLTF_NO_STB_IMAGE_WRITE
+#define TINYGLTF_NO_EXTERNAL_IMAGE
+#include <tiny_gltf.h>
+
+#include "SyntheticMotion.h"
+#include "TestData.h"
+#include "engine/character/CharacterBuilder.h"
+#include "engine/character/GltfReader.h"
+#include "engine/character/GltfWriter.h"
+#include "engine/util/AtomicFile.h"
+#include "engine/util/Error.h"
+
+using namespace momask;
+using character::SkinnedMesh;
+
+namespace {
+
+SkinnedMesh bandaiMannequin() {
+    const test::SyntheticCharacter c = test::bandaiLikeCharacter();
+    return character::buildCharacter(c.skeleton, c.standingPose);
+}
+
+float maxDifference(const glm::mat4& a, const glm::mat4& b) {
+    float worst = 0.0f;
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) worst = std::max(worst, std::abs(a[c][r] - b[c][r]));
+    return worst;
+}
+
+void expectSameMesh(const SkinnedMesh& a, const SkinnedMesh& b, float tolerance) {
+    ASSERT_EQ(a.jointNames, b.jointNames);
+    ASSERT_EQ(a.jointParents, b.jointParents);
+    ASSERT_EQ(a.positions.size(), b.positions.size());
+    ASSERT_EQ(a.colors.size(), b.colors.size());
+    EXPECT_EQ(a.indices, b.indices);
+    float restWorst = 0.0f, bindWorst = 0.0f, positionWorst = 0.0f, normalWorst = 0.0f, weightWorst = 0.0f, colourWorst = 0.0f;
+    int jointMismatch = 0;
+    for (int j = 0; j < a.jointCount(); ++j) {
+        restWorst = std::max(restWorst, maxDifference(a.restLocal[j], b.restLocal[j]));
+        bindWorst = std::max(bindWorst, maxDifference(a.inverseBind[j], b.inverseBind[j]));
+    }
+    for (size_t v = 0; v < a.positions.size(); ++v) {
+        positionWorst = std::max(positionWorst, glm::length(a.positions[v] - b.positions[v]));
+        normalWorst = std::max(normalWorst, glm::length(a.normals[v] - b.normals[v]));
+        if (!a.colors.empty()) colourWorst = std::max(colourWorst, glm::length(a.colors[v] - b.colors[v]));
+        for (int k = 0; k < 4; ++k) {
+            weightWorst = std::max(weightWorst, std::abs(a.weights[v][k] - b.weights[v][k]));
+            jointMismatch += a.weights[v][k] > 0.0f && a.joints[v][k] != b.joints[v][k];
+        }
+    }
+    EXPECT_LT(restWorst, tolerance);
+    EXPECT_LT(bindWorst, tolerance);
+    EXPECT_LT(positionWorst, tolerance);
+    EXPECT_LT(normalWorst, 1e-5f);
+    EXPECT_LT(weightWorst, 1e-5f);
+    EXPECT_LT(colourWorst, 1e-6f);
+    EXPECT_EQ(jointMismatch, 0);
+}
+
+tinygltf::Model loadWithTinygltf(const std::filesystem::path& file) {
+    tinygltf::TinyGLTF loader;
+    tinygltf::Model model;
+    std::string err, warn;
+    EXPECT_TRUE(loader.LoadBinaryFromFile(&model, &err, &warn, file.string())) << err;
+    EXPECT_EQ(warn, "");
+    return model;
+}
+
+std::vector<float> floatsOf(const tinygltf::Model& model, int accessor) {
+    const tinygltf::Accessor& a = model.accessors.at(accessor);
+    const tinygltf::BufferView& v = model.bufferViews.at(a.bufferView);
+    const int width = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type));
+    std::vector<float> out(a.count * width);
+    std::memcpy(out.data(), model.buffers.at(v.buffer).data.data() + v.byteOffset + a.byteOffset, out.size() * sizeof(float));
+    return out;
+}
+
+bool mentions(const std::string& message, const std::string& part) { return message.find(part) != std::string::npos; }
+
+}  // namespace
+
+TEST(GltfRoundTrip, WriteThenReadGivesTheSameMesh) {
+    const std::filesystem::path dir = test::scratchDir();
+    const SkinnedMesh mesh = bandaiMannequin();
+    character::writeGlb(mesh, dir / "mannequin.glb");
+    EXPECT_FALSE(std::filesystem::exists(dir / "mannequin.glb.tmp"));
+    expectSameMesh(mesh, character::readGltf(dir / "mannequin.glb"), 1e-4f);
+    // Centimetres in the file, read as centimetres.
+    character::GlbOptions cm;
+    cm.metresPerUnit = 1.0f;
+    character::writeGlb(mesh, dir / "mannequin-cm.glb", std::nullopt, cm);
+    character::GltfReadOptions asIs;
+    asIs.centimetresPerUnit = 1.0f;
+    expectSameMesh(mesh, character::readGltf(dir / "mannequin-cm.glb", asIs), 1e-4f);
+}
+
+TEST(GltfRoundTrip, FileIsMetresWithOneSkinAndTheMeshBesideTheRoot) {
+    const std::filesystem::path dir = test::scratchDir();
+    const SkinnedMesh mesh = bandaiMannequin();
+    character::writeGlb(mesh, dir / "mannequin.glb");
+    const tinygltf::Model model = loadWithTinygltf(dir / "mannequin.glb");
+    ASSERT_EQ(model.skins.size(), 1u);
+    EXPECT_EQ(model.skins[0].joints.size(), 21u);
+    ASSERT_EQ(model.nodes.size(), 22u);
+    ASSERT_EQ(model.scenes.size(), 1u);
+    EXPECT_EQ(model.scenes[0].nodes, (std::vector<int>{0, 21}));
+    EXPECT_EQ(model.nodes[21].skin, 0);
+    EXPECT_EQ(model.nodes[21].mesh, 0);
+    EXPECT_EQ(model.nodes[0].name, "Hips");
+    EXPECT_NEAR(model.nodes[0].translation.at(1), 0.9, 1e-6);   // hips at 90 cm
+    const tinygltf::Primitive& prim = model.meshes.at(0).primitives.at(0);
+    for (const char* attribute : {"POSITION", "NORMAL", "COLOR_0", "JOINTS_0", "WEIGHTS_0"}) EXPECT_EQ(prim.attributes.count(attribute), 1u) << attribute;
+    const tinygltf::Accessor& position = model.accessors.at(prim.attributes.at("POSITION"));
+    ASSERT_EQ(position.maxValues.size(), 3u);
+    EXPECT_GT(position.maxValues[1], 1.5);
+    EXPECT_LT(position.maxValues[1], 1.7);
+    EXPECT_EQ(model.accessors.at(prim.attributes.at("JOINTS_0")).componentType, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+    EXPECT_EQ(model.accessors.at(prim.indices).componentType, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
+    for (const tinygltf::BufferView& view : model.bufferViews) EXPECT_EQ(view.byteOffset % 4, 0u);
+    EXPECT_TRUE(model.animations.empty());
+}
+
+TEST(GltfRoundTrip, AnimationHasARotationChannelPerJointAndARootTrack) {
+    const std::filesystem::path dir = test::scratchDir();
+    const test::SyntheticCharacter c = test::bandaiLikeCharacter();
+    const SkinnedMesh mesh = character::buildCharacter(c.skeleton, c.standingPose);
+    const motion::Motion walk = test::walkingMotion(c, 45, 30.0f);
+    character::writeGlb(mesh, dir / "walk.glb", walk);
+    character::GlbOptions inPlace;
+    inPlace.rootMotion = false;
+    character::writeGlb(mesh, dir / "walk-in-place.glb", walk, inPlace);
+
+    for (const bool moving : {true, false}) {
+        const tinygltf::Model model = loadWithTinygltf(dir / (moving ? "walk.glb" : "walk-in-place.glb"));
+        ASSERT_EQ(model.animations.size(), 1u);
+        const tinygltf::Animation& a = model.animations[0];
+        ASSERT_EQ(a.channels.size(), 22u);
+        int rotations = 0, translations = 0;
+        for (const tinygltf::AnimationChannel& ch : a.channels) {
+            const tinygltf::AnimationSampler& s = a.samplers.at(ch.sampler);
+            EXPECT_EQ(s.interpolation, "LINEAR");
+            const std::vector<float> times = floatsOf(model, s.input);
+            ASSERT_EQ(times.size(), 45u);
+            for (size_t t = 0; t < times.size(); ++t) EXPECT_NEAR(times[t], t / 30.0f, 1e-6f);
+            const std::vector<float> out = floatsOf(model, s.output);
+            if (ch.target_path == "rotation") {
+                ++rotations;
+                ASSERT_EQ(out.size(), 45u * 4);
+                const int j = ch.target_node;
+                for (int t = 0; t < 45; ++t) {
+                    const glm::quat q(out[4 * t + 3], out[4 * t], out[4 * t + 1], out[4 * t + 2]);
+                    EXPECT_NEAR(glm::length(q), 1.0f, 1e-5f);
+                    EXPECT_NEAR(std::abs(glm::dot(q, walk.localRotation(t, j))), 1.0f, 1e-5f);
+                }
+            } else {
+                ++translations;
+                EXPECT_EQ(ch.target_path, "translation");
+                EXPECT_EQ(ch.target_node, 0);
+                ASSERT_EQ(out.size(), 45u * 3);
+                const glm::vec3 last(out[3 * 44], out[3 * 44 + 1], out[3 * 44 + 2]);
+                const glm::vec3 expected = walk.rootPosition(44) * 0.01f;
+                EXPECT_NEAR(last.y, expected.y, 1e-6f);
+                EXPECT_NEAR(last.z, moving ? expected.z : walk.rootPosition(0).z * 0.01f, 1e-6f);
+            }
+        }
+        EXPECT_EQ(rotations, 21);
+        EXPECT_EQ(translations, 1);
+    }
+    // The mesh itself reads back unchanged from an animated file.
+    expectSameMesh(mesh, character::readGltf(dir / "walk.glb"), 1e-4f);
+}
+
+TEST(GltfRoundTrip, AnimationOnAnotherSkeletonNamesTheJoint) {
+    const std::filesystem::path dir = test::scratchDir();
+    const SkinnedMesh mesh = bandaiMannequin();
+    const test::SyntheticCharacter cmu = test::cmuLikeCharacter();
+    const std::string message = test::errorOf([&] { character::writeGlb(mesh, dir / "bad.glb", test::walkingMotion(cmu, 10, 30.0f)); });
+    EXPECT_TRUE(mentions(message, "bad.glb")) << message;
+    EXPECT_TRUE(mentions(message, "'Spine'")) << message;
+    EXPECT_FALSE(std::filesystem::exists(dir / "bad.glb"));
+}
+
+TEST(GltfRoundTrip, BadFilesGiveErrorsNamingTheFile) {
+    const std::filesystem::path dir = test::scratchDir();
+    const SkinnedMesh mesh = bandaiMannequin();
+    character::writeGlb(mesh, dir / "good.glb");
+    const std::string bytes = readFileBytes(dir / "good.glb");
+
+    const std::string missing = test::errorOf([&] { character::readGltf(dir / "missing.glb"); });
+    EXPECT_TRUE(mentions(missing, "missing.glb")) << missing;
+
+    for (const size_t keep : {size_t{10}, size_t{100}, bytes.size() / 2, bytes.size() - 4}) {
+        writeFileAtomically(dir / "truncated.glb", std::string_view(bytes).substr(0, keep));
+        const std::string message = test::errorOf([&] { character::readGltf(dir / "truncated.glb"); });
+        EXPECT_TRUE(mentions(message, "truncated.glb")) << keep << ": " << message;
+    }
+
+    writeFileAtomically(dir / "garbage.gltf", "this is not json");
+    EXPECT_TRUE(mentions(test::errorOf([&] { character::readGltf(dir / "garbage.gltf"); }), "garbage.gltf"));
+
+    // One triangle, no skin (buffer as a data URI: 3 float positions).
+    const std::string triangle =
+        R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)"
+        R"("meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],)"
+        R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],)"
+        R"("bufferViews":[{"buffer":0,"byteLength":36}],)"
+        R"("buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}]})";
+    writeFileAtomically(dir / "unskinned.gltf", triangle);
+    const std::string noSkin = test::errorOf([&] { character::readGltf(dir / "unskinned.gltf"); });
+    EXPECT_TRUE(mentions(noSkin, "unskinned.gltf")) << noSkin;
+    EXPECT_TRUE(mentions(noSkin, "no skin")) << noSkin;
+
+    // A skin whose mesh has no JOINTS_0, and one whose accessor runs past its buffer view.
+    std::string skinned = triangle;
+    skinned.replace(skinned.find(R"("nodes":[{"mesh":0}])"), 20, R"("nodes":[{"mesh":0,"skin":0},{"name":"root"}],"skins":[{"joints":[1]}])");
+    writeFileAtomically(dir / "nojoints.gltf", skinned);
+    const std::string noJoints = test::errorOf([&] { character::readGltf(dir / "nojoints.gltf"); });
+    EXPECT_TRUE(mentions(noJoints, "nojoints.gltf") && mentions(noJoints, "missing attribute JOINTS_0")) << noJoints;
+    std::string overrun = skinned;
+    overrun.replace(overrun.find(R"("count":3)"), 9, R"("count":300)");
+    overrun.replace(overrun.find(R"("attributes":{"POSITION":0})"), 26, R"("attributes":{"POSITION":0,"JOINTS_0":0,"WEIGHTS_0":0})");
+    writeFileAtomically(dir / "overrun.gltf", overrun);
+    const std::string overrunMessage = test::errorOf([&] { character::readGltf(dir / "overrun.gltf"); });
+    EXPECT_TRUE(mentions(overrunMessage, "overrun.gltf")) << overrunMessage;
+    EXPECT_NE(overrunMessage, "(no error)");
+}
+
+TEST(GltfRoundTrip, KhronosSkinnedSamplesLoad) {
+    const auto data = test::mocapDir();
+    const std::filesystem::path dir = data ? *data / "gltf-samples" : std::filesystem::path();
+    if (!data || !std::filesystem::exists(dir / "CesiumMan.glb"))
+        GTEST_SKIP() << "needs ../shared/data/gltf-samples (unpacked into the build tree as mocap/gltf-samples); not present on this machine";
+    const std::filesystem::path scratch = test::scratchDir();
+    struct Sample { const char* file; int joints; float centimetresPerUnit; float minHeight, maxHeight; };
+    for (const Sample& s : {Sample{"RiggedSimple.glb", 2, 100.0f, 100.0f, 1000.0f}, Sample{"RiggedFigure.glb", 19, 100.0f, 100.0f, 250.0f},
+                            Sample{"CesiumMan.glb", 19, 100.0f, 130.0f, 180.0f}, Sample{"Fox.glb", 24, 1.0f, 50.0f, 120.0f}}) {
+        SCOPED_TRACE(s.file);
+        character::GltfReadOptions options;
+        options.centimetresPerUnit = s.centimetresPerUnit;
+        SkinnedMesh m;
+        ASSERT_NO_THROW(m = character::readGltf(dir / s.file, options));
+        EXPECT_EQ(m.jointCount(), s.joints);
+        glm::vec3 lo(1e30f), hi(-1e30f);
+        for (const glm::vec3& p : m.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+        std::cout << s.file << ": " << m.jointCount() << " joints, " << m.vertexCount() << " vertices, " << m.triangleCount()
+                  << " triangles, bounds (" << lo.x << ", " << lo.y << ", " << lo.z << ") - (" << hi.x << ", " << hi.y << ", " << hi.z
+                  << ") cm, colours " << (m.colors.empty() ? "none" : "yes") << "\n";
+        EXPECT_GT(hi.y - lo.y, s.minHeight);   // Y up after the files' root transforms
+        EXPECT_LT(hi.y - lo.y, s.maxHeight);
+        // The rest pose of these files is their bind pose: skinning with it leaves the mesh in place.
+        const std::vector<glm::vec3> skinned = character::skinPositions(m, character::restWorld(m));
+        float worst = 0.0f;
+        for (size_t v = 0; v < skinned.size(); ++v) worst = std::max(worst, glm::length(skinned[v] - m.positions[v]));
+        std::cout << "  rest-pose skinning moves vertices by at most " << worst << " cm\n";
+        // Our writer takes it and our reader gives it back.
+        const std::filesystem::path out = scratch / s.file;
+        character::GlbOptions w;
+        w.metresPerUnit = 1.0f / s.centimetresPerUnit;
+        ASSERT_NO_THROW(character::writeGlb(m, out, std::nullopt, w));
+        const SkinnedMesh back = character::readGltf(out, options);
+        EXPECT_EQ(back.jointNames, m.jointNames);
+        EXPECT_EQ(back.vertexCount(), m.vertexCount());
+    }
+}

@@ -1,0 +1,128 @@
+#include "ui/CharacterView.h"
+
+#include <imgui.h>
+
+#include "engine/character/BodyRoles.h"
+#include "engine/character/GltfReader.h"
+#include "engine/character/StandingPose.h"
+
+namespace momask::ui {
+namespace {
+
+// The default character's bind pose as local rotations: its reference pose for our skeleton.
+std::vector<glm::quat> bindRotations(const character::SkinnedMesh& mesh) {
+    std::vector<glm::quat> r;
+    for (const glm::mat4& local : mesh.restLocal) r.push_back(glm::normalize(glm::quat_cast(glm::mat3(local))));
+    return r;
+}
+
+bool sameLayout(const character::SkinnedMesh& mesh, const motion::Skeleton& skeleton) {
+    if (mesh.jointCount() != skeleton.jointCount()) return false;
+    for (int j = 0; j < skeleton.jointCount(); ++j)
+        if (mesh.jointNames[j] != skeleton.joint(j).name || mesh.jointParents[j] != skeleton.parent(j)) return false;
+    return true;
+}
+
+std::vector<glm::vec3> restPositions(const character::SkinnedMesh& mesh) {
+    std::vector<glm::vec3> p;
+    for (const glm::mat4& w : character::restWorld(mesh)) p.push_back(glm::vec3(w[3]));
+    return p;
+}
+
+}  // namespace
+
+CharacterView::CharacterView(character::SkinnedMesh defaultCharacter) : default_(std::move(defaultCharacter)) { default_.validate(); }
+
+void CharacterView::loadUser(const std::filesystem::path& file, float centimetresPerUnit) {
+    character::SkinnedMesh mesh = character::readGltf(file, {centimetresPerUnit});
+    user_ = std::move(mesh);
+    name_ = file.filename().string();
+    meshChanged_ = true;
+    if (std::optional<motion::Skeleton> s = std::move(skeleton_)) {
+        skeleton_.reset();
+        try {
+            attach(*s);
+        } catch (...) {
+            user_.reset();   // a character our motions cannot drive is not taken
+            name_ = "default mannequin";
+            attach(*s);
+            throw;
+        }
+    }
+}
+
+void CharacterView::useDefault() {
+    user_.reset();
+    name_ = "default mannequin";
+    meshChanged_ = true;
+    if (std::optional<motion::Skeleton> s = std::move(skeleton_)) {
+        skeleton_.reset();
+        attach(*s);
+    }
+}
+
+bool CharacterView::takeMeshChanged() {
+    const bool changed = meshChanged_;
+    meshChanged_ = false;
+    return changed;
+}
+
+void CharacterView::attach(const motion::Skeleton& skeleton) {
+    if (skeleton_ && skeleton_->sameAs(skeleton)) return;
+    const character::BodyRoleMap source = character::skeletonRoles(skeleton);
+    reference_ = sameLayout(default_, skeleton) ? bindRotations(default_) : character::standingPose(skeleton, source);
+    const character::SkinnedMesh& m = mesh();
+    const character::BodyRoleGuess guess = character::guessBodyRoles(m.jointNames, m.jointParents, restPositions(m));
+    byNames_ = guess.fromNames;
+    skeleton_ = skeleton;
+    rig_.reset();
+    rebuild(character::mapJointsByRole(guess.roles, m.jointCount(), source));
+}
+
+void CharacterView::rebuild(std::vector<int> sourceOf) {
+    character::CharacterRig rig(mesh(), *skeleton_, reference_, std::move(sourceOf));   // may throw: the old rig stays
+    rig_ = std::move(rig);
+}
+
+std::vector<glm::mat4> CharacterView::skinning(const motion::GlobalPose& pose) const {
+    return rig_ ? rig_->skinning(pose) : std::vector<glm::mat4>{};
+}
+
+int CharacterView::mappedJoints() const {
+    if (!rig_) return 0;
+    int n = 0;
+    for (int m : rig_->sourceOf()) n += m >= 0;
+    return n;
+}
+
+bool CharacterView::drawMappingEditor(std::string& error) {
+    if (!rig_ || !skeleton_) {
+        ImGui::TextDisabled("No motion to map to yet");
+        return true;
+    }
+    const character::SkinnedMesh& m = mesh();
+    std::vector<int> sourceOf = rig_->sourceOf();
+    bool edited = false;
+    for (int j = 0; j < m.jointCount(); ++j) {
+        const int current = sourceOf[j];
+        ImGui::PushID(j);
+        ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.5f);
+        if (ImGui::BeginCombo(m.jointNames[j].c_str(), current >= 0 ? skeleton_->joint(current).name.c_str() : "(follows parent)")) {
+            if (ImGui::Selectable("(follows parent)", current < 0)) sourceOf[j] = -1, edited = true;
+            for (int s = 0; s < skeleton_->jointCount(); ++s)
+                if (ImGui::Selectable(skeleton_->joint(s).name.c_str(), current == s)) sourceOf[j] = s, edited = true;
+            ImGui::EndCombo();
+        }
+        ImGui::PopID();
+    }
+    if (!edited) return true;
+    try {
+        rebuild(sourceOf);
+        return true;
+    } catch (const std::exception& e) {
+        error = e.what();
+        return false;
+    }
+}
+
+}  // namespace momask::ui

@@ -1,0 +1,61 @@
+#pragma once
+// The character in the viewport and how our motions drive it: the default mannequin
+// (assets/characters/default.glb, built by `momask character build`) or a user's .glb/.gltf, a
+// joint mapping from the character to the motion's skeleton (guessed by body roles, editable
+// joint by joint), and the CharacterRig that turns a motion pose into skinning matrices.
+//
+// Reference pose of the motion skeleton: the default character's bind pose when the motion uses its
+// skeleton (names and parents; our models' motions and the Bandai Namco data), so the default
+// character reproduces motions exactly; otherwise StandingPose of that skeleton.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/character/CharacterRig.h"
+#include "engine/character/SkinnedMesh.h"
+#include "engine/motion/Skeleton.h"
+
+namespace momask::ui {
+
+class CharacterView {
+public:
+    explicit CharacterView(character::SkinnedMesh defaultCharacter);
+
+    // Loads a user's character (lengths in the file times centimetresPerUnit); throws momask::Error
+    // naming the file and keeps the current character.
+    void loadUser(const std::filesystem::path& file, float centimetresPerUnit);
+    void useDefault();
+
+    const character::SkinnedMesh& mesh() const { return user_ ? *user_ : default_; }
+    const std::string& name() const { return name_; }
+    // True once after the drawn mesh changed (the renderer re-uploads it).
+    bool takeMeshChanged();
+
+    // Guesses the mapping and builds the rig for motions on `skeleton` (a no-op for the same
+    // skeleton). Throws momask::Error when nothing maps to the skeleton's root.
+    void attach(const motion::Skeleton& skeleton);
+    // [J] skinning matrices for a pose of the attached skeleton; empty when not attached.
+    std::vector<glm::mat4> skinning(const motion::GlobalPose& pose) const;
+    // Mapped joints / character joints, and whether the guess came from joint names.
+    int mappedJoints() const;
+    bool mappedByNames() const { return byNames_; }
+
+    // ImGui editor of the mapping (one combo per character joint), in the current window.
+    // Returns false and sets `error` when an edit could not be applied (the previous rig stays).
+    bool drawMappingEditor(std::string& error);
+
+private:
+    void rebuild(std::vector<int> sourceOf);
+
+    character::SkinnedMesh default_;
+    std::optional<character::SkinnedMesh> user_;
+    std::string name_ = "default mannequin";
+    bool meshChanged_ = true;
+    std::optional<motion::Skeleton> skeleton_;   // attached
+    std::optional<character::CharacterRig> rig_;
+    std::vector<glm::quat> reference_;           // of the attached skeleton
+    bool byNames_ = false;
+};
+
+}  // namespace momask::ui
