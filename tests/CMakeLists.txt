@@ -50,7 +50,7 @@ endif()
 
 # The executables, driven as a user would: the CLI's exit codes and messages, the app under Xvfb.
 if(TARGET momask-studio)
-  momask_test_suite(app momask_render)
+  momask_test_suite(app momask_ui)
   if(TARGET app_tests)
     target_compile_definitions(app_tests PRIVATE MOMASK_STUDIO_EXE="$<TARGET_FILE:momask-studio>"
                                                  MOMASK_CLI_EXE="$<TARGET_FILE:momask>")

@@ -14,17 +14,18 @@
 namespace momask::ui {
 namespace {
 
-constexpr float kLeftWidth = 340.0f, kRightWidth = 280.0f, kBottomHeight = 120.0f;   // pixels, before DPI scale
-constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoResize |
-                                         ImGuiWindowFlags_NoBringToFrontOnFocus;
+// Side and bottom panels resize from their inner edge (StudioApp reads their size back each frame).
+constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoBringToFrontOnFocus;
 
 struct PanelRects { ImVec2 leftPos, leftSize, rightPos, rightSize, bottomPos, bottomSize, viewPos, viewSize; };
 
-PanelRects layout() {
+float uiScale() { return ImGui::GetFontSize() / 13.0f; }
+
+PanelRects layout(const PanelSizes& panels) {
     const ImGuiViewport* vp = ImGui::GetMainViewport();
-    const float s = ImGui::GetFontSize() / 13.0f;
+    const float s = uiScale();
     const ImVec2 o = vp->WorkPos, size = vp->WorkSize;
-    const float left = kLeftWidth * s, right = kRightWidth * s, bottom = kBottomHeight * s;
+    const float left = panels.left * s, right = panels.right * s, bottom = panels.bottom * s;
     PanelRects r;
     r.leftPos = o;
     r.leftSize = ImVec2(left, size.y - bottom);
@@ -45,8 +46,36 @@ int defaultGenerationThreads() {
 }  // namespace
 
 StudioApp::StudioApp(const StudioOptions& options)
-    : viewport_(notifications_),
-      job_(options.modelDir, options.generationThreads > 0 ? options.generationThreads : defaultGenerationThreads()) {}
+    : settingsFile_(options.settingsFile),
+      viewport_(notifications_),
+      job_(options.modelDir, options.generationThreads > 0 ? options.generationThreads : defaultGenerationThreads()) {
+    if (settingsFile_.empty()) return;
+    std::string warning;
+    settings_ = StudioSettings::load(settingsFile_, warning);
+    if (!warning.empty()) notifications_.push(Notifications::Kind::Error, warning);
+    viewport_.options() = settings_.view;
+    const std::string prompt = promptPanel_.settings().prompt;
+    promptPanel_.settings() = settings_.prompt;
+    promptPanel_.settings().prompt = prompt;
+}
+
+void StudioApp::saveSettings() {
+    if (settingsFile_.empty()) return;
+    settings_.view = viewport_.options();
+    settings_.prompt = promptPanel_.settings();
+    try {
+        settings_.save(settingsFile_);
+    } catch (const std::exception& e) {
+        notifications_.push(Notifications::Kind::Error, e.what());
+    }
+}
+
+// The size the user dragged a panel to, back into the remembered sizes (unscaled pixels).
+void StudioApp::readPanelSize(float PanelSizes::*member, bool height) {
+    const ImVec2 size = ImGui::GetWindowSize();
+    settings_.panels.*member = (height ? size.y : size.x) / uiScale();
+    settings_.panels.clamp();
+}
 
 void StudioApp::showMotion(motion::Motion m, std::string name) {
     track_.emplace(std::move(m));
@@ -154,10 +183,11 @@ void StudioApp::drawVariants() {
 }
 
 void StudioApp::drawLeftPanel() {
-    const PanelRects r = layout();
+    const PanelRects r = layout(settings_.panels);
     ImGui::SetNextWindowPos(r.leftPos);
     ImGui::SetNextWindowSize(r.leftSize);
     ImGui::Begin("Generate", nullptr, kPanelFlags);
+    readPanelSize(&PanelSizes::left, false);
     drawGenerationSection();
     drawVariants();
     if (ImGui::CollapsingHeader("Open BVH", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -170,10 +200,11 @@ void StudioApp::drawLeftPanel() {
 }
 
 void StudioApp::drawRightPanel() {
-    const PanelRects r = layout();
+    const PanelRects r = layout(settings_.panels);
     ImGui::SetNextWindowPos(r.rightPos);
     ImGui::SetNextWindowSize(r.rightSize);
     ImGui::Begin("Properties", nullptr, kPanelFlags);
+    readPanelSize(&PanelSizes::right, false);
     if (track_) {
         const motion::Motion& m = track_->motion();
         ImGui::Text("%s", motionName_.c_str());
@@ -187,10 +218,11 @@ void StudioApp::drawRightPanel() {
 }
 
 void StudioApp::drawBottomPanel() {
-    const PanelRects r = layout();
+    const PanelRects r = layout(settings_.panels);
     ImGui::SetNextWindowPos(r.bottomPos);
     ImGui::SetNextWindowSize(r.bottomSize);
     ImGui::Begin("Playback", nullptr, kPanelFlags);
+    readPanelSize(&PanelSizes::bottom, true);
     if (ImGui::Button(playback_.playing() ? "Pause" : "Play")) playback_.togglePlay();
     ImGui::SameLine();
     ImGui::Checkbox("Loop", &playback_.loop());
@@ -210,7 +242,7 @@ void StudioApp::drawBottomPanel() {
 }
 
 void StudioApp::drawViewport() {
-    const PanelRects r = layout();
+    const PanelRects r = layout(settings_.panels);
     ImGui::SetNextWindowPos(r.viewPos);
     ImGui::SetNextWindowSize(r.viewSize);
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));

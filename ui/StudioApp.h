@@ -13,6 +13,7 @@
 #include "ui/Notifications.h"
 #include "ui/Playback.h"
 #include "ui/PromptPanel.h"
+#include "ui/StudioSettings.h"
 #include "ui/ViewportPanel.h"
 
 namespace momask::ui {
@@ -20,6 +21,7 @@ namespace momask::ui {
 struct StudioOptions {
     std::filesystem::path modelDir;   // empty: the shipped default model
     int generationThreads = 0;        // 0: all cores but one (the UI keeps one)
+    std::filesystem::path settingsFile;   // remembered layout and options; empty: defaults, nothing saved
 };
 
 class StudioApp {
@@ -31,6 +33,8 @@ public:
     // What the Generate button does: starts the prompt panel's request on the worker. False (with a
     // notification) while a generation runs. The result arrives in a later frame().
     bool startGeneration();
+    // Writes the remembered layout and options (StudioSettings) now; errors become notifications.
+    void saveSettings();
     // One UI frame: input, panels, viewport rendering. dt in seconds.
     void frame(float dt, double now);
 
@@ -55,7 +59,10 @@ private:
     void drawVariants();
     void pollGeneration();
     void showMotion(motion::Motion motion, std::string name);
+    void readPanelSize(float PanelSizes::*member, bool height);
 
+    std::filesystem::path settingsFile_;
+    StudioSettings settings_;
     Notifications notifications_;
     Playback playback_;
     ViewportPanel viewport_;

@@ -38,6 +38,7 @@ void ViewportPanel::frameCharacter(int frame) {
     glm::vec3 lo(1e9f), hi(-1e9f);
     for (const glm::vec3& p : track_->pose(frame).positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
     lo.y = std::min(lo.y, 0.0f);
+    hi.y += 0.2f * (hi.y - lo.y);   // the head (and a user character's proportions) reach above the top joint
     camera_.frame(lo, hi);
     if (character_ && options_.sideBySide && options_.figure && options_.character) camera_.distance *= 1.35f;
 }

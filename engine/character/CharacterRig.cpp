@@ -5,30 +5,11 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "engine/motion/Rotation.h"
 #include "engine/util/Error.h"
 
 namespace momask::character {
 namespace {
-
-// Rotation taking unit vector a onto unit vector b (the shortest arc).
-glm::quat rotationBetween(const glm::vec3& a, const glm::vec3& b) {
-    const float d = glm::dot(a, b);
-    if (d > 1.0f - 1e-6f) return glm::quat(1, 0, 0, 0);
-    if (d < -1.0f + 1e-6f) {
-        glm::vec3 axis = glm::cross(glm::vec3(1, 0, 0), a);
-        if (glm::length(axis) < 1e-3f) axis = glm::cross(glm::vec3(0, 1, 0), a);
-        return glm::angleAxis(glm::pi<float>(), glm::normalize(axis));
-    }
-    return glm::normalize(glm::quat(1.0f + d, glm::cross(a, b)));
-}
-
-// An orthonormal frame from two directions (a - b first, then the rest of a + b).
-glm::mat3 frameOf(const glm::vec3& a, const glm::vec3& b) {
-    const glm::vec3 x = glm::normalize(a - b);
-    const glm::vec3 s = a + b;
-    const glm::vec3 y = glm::normalize(s - glm::dot(s, x) * x);
-    return glm::mat3(x, y, glm::cross(x, y));
-}
 
 // Height of the first joint above the lowest joint.
 float heightAboveLowest(const std::vector<glm::vec3>& positions, int joint) {
@@ -94,15 +75,14 @@ CharacterRig::CharacterRig(const SkinnedMesh& character, const motion::Skeleton&
             theirs.push_back(glm::normalize(ds));
         }
         if (mine.size() == 1) {
-            align_[j] = glm::normalize(rotationBetween(mine[0], theirs[0]) * inherited);
+            align_[j] = glm::normalize(motion::quatBetween(mine[0], theirs[0]) * inherited);
         } else if (mine.size() > 1) {
             size_t a = 0, b = 1;
             float best = -1.0f;
             for (size_t p = 0; p < theirs.size(); ++p)
                 for (size_t q = p + 1; q < theirs.size(); ++q)
                     if (const float s = glm::length(glm::cross(theirs[p], theirs[q])); s > best) best = s, a = p, b = q;
-            const glm::mat3 turn = frameOf(theirs[a], theirs[b]) * glm::transpose(frameOf(mine[a], mine[b]));
-            align_[j] = glm::normalize(glm::quat_cast(turn) * inherited);
+            align_[j] = glm::normalize(motion::quatBetweenFrames(mine[a], mine[b], theirs[a], theirs[b]) * inherited);
         }
     }
 }

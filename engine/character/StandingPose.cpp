@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "engine/motion/ForwardKinematics.h"
+#include "engine/motion/Rotation.h"
 #include "engine/util/Error.h"
 
 namespace momask::character {
@@ -10,27 +11,6 @@ namespace {
 
 using R = BodyRole;
 constexpr int idx(BodyRole r) { return static_cast<int>(r); }
-
-glm::quat shortestArc(const glm::vec3& a, const glm::vec3& b) {
-    const float d = glm::dot(a, b);
-    if (d > 1.0f - 1e-6f) return glm::quat(1, 0, 0, 0);
-    if (d < -1.0f + 1e-6f) {
-        glm::vec3 axis = glm::cross(glm::vec3(0, 0, 1), a);
-        if (glm::length(axis) < 1e-3f) axis = glm::cross(glm::vec3(0, 1, 0), a);
-        return glm::angleAxis(glm::pi<float>(), glm::normalize(axis));
-    }
-    return glm::normalize(glm::quat(1.0f + d, glm::cross(a, b)));
-}
-
-// World rotation turning frame (a - b, rest of a + b) of `from` onto the same of `to`.
-glm::quat turnFrames(const glm::vec3& fromA, const glm::vec3& fromB, const glm::vec3& toA, const glm::vec3& toB) {
-    auto frame = [](const glm::vec3& a, const glm::vec3& b) {
-        const glm::vec3 x = glm::normalize(a - b), s = a + b;
-        const glm::vec3 y = glm::normalize(s - glm::dot(s, x) * x);
-        return glm::mat3(x, y, glm::cross(x, y));
-    };
-    return glm::normalize(glm::quat_cast(frame(toA, toB) * glm::transpose(frame(fromA, fromB))));
-}
 
 struct Target {
     R role;
@@ -91,7 +71,7 @@ std::vector<glm::quat> standingPose(const motion::Skeleton& skeleton, const Body
         const motion::GlobalPose g = posed();
         const glm::vec3 spine = glm::normalize(at(g, R::Spine) - at(g, R::Hips));
         const glm::vec3 lateral = at(g, R::UpperLegL) - at(g, R::UpperLegR);
-        turn(roles[idx(R::Hips)], turnFrames(spine + 0.5f * lateral / glm::length(lateral), spine - 0.5f * lateral / glm::length(lateral),
+        turn(roles[idx(R::Hips)], motion::quatBetweenFrames(spine + 0.5f * lateral / glm::length(lateral), spine - 0.5f * lateral / glm::length(lateral),
                                              up + glm::vec3(0.5f, 0, 0), up - glm::vec3(0.5f, 0, 0)));
     }
     if (has({R::Chest, R::Neck, R::ShoulderL, R::ShoulderR})) {   // chest: neck up, shoulders' axis +X
@@ -99,7 +79,7 @@ std::vector<glm::quat> standingPose(const motion::Skeleton& skeleton, const Body
         const glm::vec3 neck = glm::normalize(at(g, R::Neck) - at(g, R::Chest));
         glm::vec3 lateral = at(g, R::ShoulderL) - at(g, R::ShoulderR);
         lateral /= std::max(glm::length(lateral), 1e-6f);
-        turn(roles[idx(R::Chest)], turnFrames(neck + 0.5f * lateral, neck - 0.5f * lateral, up + glm::vec3(0.5f, 0, 0),
+        turn(roles[idx(R::Chest)], motion::quatBetweenFrames(neck + 0.5f * lateral, neck - 0.5f * lateral, up + glm::vec3(0.5f, 0, 0),
                                               up - glm::vec3(0.5f, 0, 0)));
     }
     for (const Target& t : targets) {   // parents before children: the list runs down each chain
@@ -107,11 +87,11 @@ std::vector<glm::quat> standingPose(const motion::Skeleton& skeleton, const Body
         const motion::GlobalPose g = posed();
         const glm::vec3 bone = at(g, t.child) - at(g, t.role);
         if (glm::length(bone) < 1e-6f) continue;
-        turn(roles[idx(t.role)], shortestArc(glm::normalize(bone), glm::normalize(t.dir)));
+        turn(roles[idx(t.role)], motion::quatBetween(glm::normalize(bone), glm::normalize(t.dir)));
     }
     if (has({R::Chest, R::Neck}) && !has({R::ShoulderL, R::ShoulderR})) {
         const motion::GlobalPose g = posed();
-        turn(roles[idx(R::Chest)], shortestArc(glm::normalize(at(g, R::Neck) - at(g, R::Chest)), up));
+        turn(roles[idx(R::Chest)], motion::quatBetween(glm::normalize(at(g, R::Neck) - at(g, R::Chest)), up));
     }
     return local;
 }

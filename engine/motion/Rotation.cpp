@@ -90,6 +90,15 @@ glm::quat quatBetween(const glm::vec3& from, const glm::vec3& to) {
     return glm::normalize(glm::quat(1.0f + d, c.x, c.y, c.z));
 }
 
+glm::quat quatBetweenFrames(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& d) {
+    auto frame = [](const glm::vec3& p, const glm::vec3& q) {
+        const glm::vec3 x = glm::normalize(p - q), s = p + q;
+        const glm::vec3 y = glm::normalize(s - glm::dot(s, x) * x);
+        return glm::mat3(x, y, glm::cross(x, y));
+    };
+    return glm::normalize(glm::quat_cast(frame(c, d) * glm::transpose(frame(a, b))));
+}
+
 glm::quat quatAboutY(float angle) { return glm::angleAxis(angle, glm::vec3(0, 1, 0)); }
 
 float headingAngle(const glm::quat& q) {

@@ -24,6 +24,10 @@ glm::quat quatFromRotation6D(const float* sixValues);
 
 // The shortest rotation taking direction `from` to direction `to` (both non-zero).
 glm::quat quatBetween(const glm::vec3& from, const glm::vec3& to);
+// The rotation taking the frame of two directions (a, b) onto the frame of (c, d): each frame is
+// x = (a - b) normalised, y = the rest of a + b normalised, z = x × y. Exact when the two pairs are
+// the same rigid shape; otherwise a fit that turns the difference axis exactly.
+glm::quat quatBetweenFrames(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& d);
 // Rotation about +Y by `angle` radians.
 glm::quat quatAboutY(float angle);
 // Signed angle about +Y of a rotation's heading (its effect on +Z), radians in (-pi, pi].

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "TestData.h"
+#include "engine/character/GltfReader.h"
 #include "engine/SyntheticMotion.h"
 #include "engine/motion/Bvh.h"
 
@@ -41,7 +42,8 @@ int lines(const std::string& s) {
 TEST(Cli, HelpOnEveryCommand) {
     for (const std::string cmd : {"", "bvh", "bvh info", "bvh roundtrip", "dataset", "dataset build", "dataset captions",
                                   "train", "train tokenizer", "train transformer", "train refiner", "generate", "eval",
-                                  "eval prompts", "eval tokenizer", "bench", "bench dataset", "bench generate"}) {
+                                  "eval prompts", "eval tokenizer", "bench", "bench dataset", "bench generate", "character",
+                                  "character build", "character info"}) {
         const CliRun r = runMomask(cmd + " --help");
         EXPECT_EQ(r.exitCode, 0) << cmd;
         EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd << ": " << r.out;
@@ -143,4 +145,32 @@ TEST(Cli, EvalPromptsMeasuresEveryMotionAndWritesAReport) {
     const CliRun bad = runMomask("eval prompts '" + (dir / "bad.json").string() + "'");
     EXPECT_NE(bad.exitCode, 0);
     EXPECT_NE(bad.out.find("bad.json: entry 1: expect: field 'turn'"), std::string::npos) << bad.out;
+}
+
+// The shipped default character is what `momask character build` makes from the documented pose
+// (assets/characters/README.md), within float noise of another machine's libm.
+TEST(Cli, CharacterBuildReproducesTheShippedCharacter) {
+    MOMASK_REQUIRE_MOCAP(mocap);
+    const auto dir = momask::test::scratchDir();
+    const auto pose = mocap / "bandai-namco" / "dataset-1" / "data" / "dataset-1_bow_normal_001.bvh";
+    const CliRun r = runMomask("character build --pose '" + pose.string() + "' --frame 0 -o '" + (dir / "default.glb").string() + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    const auto built = momask::character::readGltf(dir / "default.glb");
+    const auto shipped = momask::character::readGltf(momask::test::assetsDir() / "characters" / "default.glb");
+    ASSERT_EQ(built.vertexCount(), shipped.vertexCount());
+    ASSERT_EQ(built.jointNames, shipped.jointNames);
+    float worst = 0.0f;
+    for (int v = 0; v < built.vertexCount(); ++v) worst = std::max(worst, glm::distance(built.positions[v], shipped.positions[v]));
+    EXPECT_LT(worst, 1e-2f) << "cm; rebuild assets/characters/default.glb with the command in its README";
+    EXPECT_EQ(built.joints, shipped.joints);
+}
+
+TEST(Cli, CharacterInfoNamesTheBodyRoles) {
+    const CliRun r = runMomask("character info '" + (momask::test::assetsDir() / "characters" / "default.glb").string() + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_NE(r.out.find("21 joints"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("left thigh       UpperLeg_L"), std::string::npos) << r.out;
+    const CliRun bad = runMomask("character info '" + (momask::test::assetsDir() / "characters" / "README.md").string() + "'");
+    EXPECT_NE(bad.exitCode, 0);
+    EXPECT_NE(bad.out.find("README.md"), std::string::npos) << bad.out;
 }

@@ -1,0 +1,32 @@
+#pragma once
+// What the app remembers between runs: panel sizes, view options and the prompt panel's knobs
+// (not the prompt text). A JSON file in the settings folder ($XDG_CONFIG_HOME/momask-studio or
+// ~/.config/momask-studio), written atomically; a missing or unreadable file gives the defaults
+// (an unreadable one is reported, not fatal), unknown fields are ignored so older and newer
+// versions can share it.
+#include <filesystem>
+#include <string>
+
+#include "ui/PromptPanel.h"
+#include "ui/ViewportPanel.h"
+
+namespace momask::ui {
+
+struct PanelSizes {
+    float left = 340.0f, right = 280.0f, bottom = 150.0f;   // pixels before the DPI scale
+    void clamp();   // keeps every panel usable: 200..900, 160..900, 90..600
+};
+
+struct StudioSettings {
+    PanelSizes panels;
+    ViewOptions view;
+    PromptSettings prompt;
+
+    // Defaults when `file` is absent; `warning` gets the reason when it exists but cannot be used.
+    static StudioSettings load(const std::filesystem::path& file, std::string& warning);
+    void save(const std::filesystem::path& file) const;   // throws momask::Error naming the file
+};
+
+std::filesystem::path settingsDirectory();
+
+}  // namespace momask::ui
