@@ -8,6 +8,7 @@ file(GLOB MOMASK_ENGINE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/data/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/eval/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/character/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/timeline/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/util/*.cpp)
 
 # tinygltf (Debian libtinygltf-dev) for glTF I/O in character/. Used header-only: the implementation

@@ -13,5 +13,6 @@ void addGenerateCommands(CLI::App& app);
 void addBenchCommands(CLI::App& app);
 void addEvalCommands(CLI::App& app);
 void addCharacterCommands(CLI::App& app);
+void addExportCommands(CLI::App& app);
 
 }  // namespace momask::cli

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
     momask::cli::addBenchCommands(app);
     momask::cli::addEvalCommands(app);
     momask::cli::addCharacterCommands(app);
+    momask::cli::addExportCommands(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

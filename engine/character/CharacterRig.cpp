@@ -104,14 +104,18 @@ CharacterRig::Posed CharacterRig::pose(const motion::GlobalPose& source) const {
     return out;
 }
 
-std::vector<glm::mat4> CharacterRig::skinning(const motion::GlobalPose& source) const {
+std::vector<glm::mat4> CharacterRig::jointWorld(const motion::GlobalPose& source) const {
     const Posed posed = pose(source);
-    std::vector<glm::mat4> s(parents_.size());
-    for (size_t j = 0; j < s.size(); ++j) {
-        const glm::mat4 world = glm::translate(glm::mat4(1.0f), posed.position[j]) * glm::mat4_cast(posed.rotation[j]) *
-                                glm::scale(glm::mat4(1.0f), glm::vec3(restScale_[j] * scale_));
-        s[j] = world * inverseBind_[j];
-    }
+    std::vector<glm::mat4> world(parents_.size());
+    for (size_t j = 0; j < world.size(); ++j)
+        world[j] = glm::translate(glm::mat4(1.0f), posed.position[j]) * glm::mat4_cast(posed.rotation[j]) *
+                   glm::scale(glm::mat4(1.0f), glm::vec3(restScale_[j] * scale_));
+    return world;
+}
+
+std::vector<glm::mat4> CharacterRig::skinning(const motion::GlobalPose& source) const {
+    std::vector<glm::mat4> s = jointWorld(source);
+    for (size_t j = 0; j < s.size(); ++j) s[j] = s[j] * inverseBind_[j];
     return s;
 }
 

@@ -38,6 +38,10 @@ public:
     std::vector<glm::mat4> skinning(const motion::GlobalPose& source) const;
     // [Jc] world positions of the character's joints (cm) for one source pose.
     std::vector<glm::vec3> jointPositions(const motion::GlobalPose& source) const;
+    // [Jc] world transforms of the character's joints (cm) for one source pose:
+    // translate(position) * rotate(world rotation) * scale(the rest transform's uniform scale * scale()),
+    // so skinning()[j] = jointWorld()[j] * inverseBind[j]. Used to bake an animation onto the character.
+    std::vector<glm::mat4> jointWorld(const motion::GlobalPose& source) const;
 
 private:
     struct Posed {

@@ -23,6 +23,17 @@ struct GenerationRequest {
     GenerationOptions options;
 };
 
+// Regenerates a time range of an existing clip with a (new) prompt: temporal inpainting over every
+// token scale (InpaintWindow.h), put back so the frames outside the range stay the clip's
+// (InpaintComposer.h). Used for "regenerate selection" and for model in-betweening on the timeline.
+struct InpaintRequest {
+    motion::Motion clip;                 // on the model skeleton (joint names, order) at the model fps
+    int firstFrame = 0, lastFrame = 0;   // the window [first, last) of clip frames to regenerate
+    std::string prompt;                  // what the window should show
+    GenerationOptions options;           // samplesPerPrompt = variants of the window
+    int fadeFrames = 4;                  // crossfade at each inner edge of the window
+};
+
 // Wall-clock milliseconds of each stage of one generate() call.
 struct GenerationTimings {
     double textEncodingMs = 0.0;   // caption tokenizer + text encoder
@@ -45,6 +56,7 @@ struct GenerationResult {
     int frames = 0;                        // frames of every motion
     bool refined = false;                  // the root refiner was applied
     std::vector<GeneratedMotion> motions;  // prompt-major (p0 s0, p0 s1, ..., p1 s0, ...); empty when cancelled
+                                           // (inpainting: the whole clip per variant)
     GenerationTimings timings;
 };
 

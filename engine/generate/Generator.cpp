@@ -6,6 +6,7 @@
 #include <numeric>
 #include <string>
 
+#include "engine/generate/InpaintComposer.h"
 #include "engine/util/Error.h"
 
 namespace momask::generate {
@@ -56,6 +57,10 @@ int decodedLatentSteps(const model::TokenLayout& layout, int latentLength) {
     return std::min(layout.maxLatent, (latentLength + unit - 1) / unit * unit);
 }
 
+void validatePrompt(const std::string& prompt, const std::string& what) {
+    if (prompt.find_first_not_of(" \t\r\n") == std::string::npos) throw Error(what + " is empty");
+}
+
 }  // namespace
 
 Generator::Generator(std::shared_ptr<model::MotionModel> model) : model_(std::move(model)) {
@@ -70,37 +75,138 @@ int Generator::framesFor(double seconds) const {
     return static_cast<int>(std::clamp(units * unit, static_cast<double>(unit), static_cast<double>(model_->maxFrames())));
 }
 
+DecodeRequest Generator::textRequest(const std::vector<std::string>& prompts, int samples, int latentLength,
+                                     GenerationTimings& timings) {
+    model::MotionModel& m = *model_;
+    const auto start = Clock::now();
+    const model::TextFeatures text = m.textEncoder()->encode(prompts);
+    const auto count = static_cast<int64_t>(prompts.size());
+    const torch::Tensor rowPrompt = torch::arange(count, torch::kInt64).repeat_interleave(samples).to(m.device());
+    DecodeRequest r;
+    r.textFeatures = text.features.index_select(0, rowPrompt);
+    r.textPadding = text.padding.index_select(0, rowPrompt);
+    r.latentLengths = torch::full({count * samples}, latentLength, torch::kInt64);
+    finishDeviceWork(m.device());
+    timings.textEncodingMs = millisecondsSince(start);
+    return r;
+}
+
+std::vector<motion::Motion> Generator::motionsFromTokens(const torch::Tensor& tokens, int latentLength, int frames, bool refine,
+                                                         GenerationResult& result, const std::atomic<bool>* cancel) {
+    model::MotionModel& m = *model_;
+    const torch::Device device = m.device();
+    const features::FeatureLayout layout = m.codec().layout();
+    const int64_t batch = tokens.size(0);
+    auto start = Clock::now();
+    const model::TokenLayout tokenLayout = m.transformer()->config().layout;
+    const int64_t codebook = m.transformer()->config().codebookSize;
+    const torch::Tensor codes = tokens.masked_fill(tokens >= codebook, -1);
+    std::vector<torch::Tensor> perScale = model::splitTokens(codes, tokenLayout, decodedLatentSteps(tokenLayout, latentLength));
+    for (torch::Tensor& t : perScale) t = t.to(device);
+    const torch::Tensor frameLengths = torch::full({batch}, frames, torch::kInt64).to(device);
+    const torch::Tensor normalised = m.tokenizer()->decode(perScale, frameLengths).narrow(1, 0, frames);
+    std::vector<features::FeatureRows> rows = rowsOf(normalised, layout);
+    std::vector<motion::Motion> motions;
+    for (features::FeatureRows& r : rows) {
+        m.stats().denormalise(r);
+        motions.push_back(m.codec().decode(r, m.fps()));
+    }
+    result.timings.decodingMs = millisecondsSince(start);
+    if (!refine || !m.hasRefiner()) return motions;
+    if (cancelled(cancel)) return {};
+
+    start = Clock::now();
+    std::vector<features::FeatureRows> extracted;
+    for (const motion::Motion& motion : motions) {
+        extracted.push_back(m.codec().encode(motion));
+        m.stats().normalise(extracted.back());
+    }
+    std::vector<features::FeatureRows> refined = rowsOf(m.refiner()->refine(tensorOf(extracted, device)), layout);
+    for (size_t i = 0; i < refined.size(); ++i) {
+        m.stats().denormalise(refined[i]);
+        motions[i] = m.codec().decode(refined[i], m.fps());
+    }
+    result.refined = true;
+    result.timings.refinementMs = millisecondsSince(start);
+    return motions;
+}
+
 GenerationResult Generator::generate(const GenerationRequest& request, const ProgressCallback& onStep,
                                      const std::atomic<bool>* cancel) {
     request.options.validate();
     if (request.prompts.empty()) throw Error("generate: no prompt");
-    for (size_t p = 0; p < request.prompts.size(); ++p)
-        if (request.prompts[p].find_first_not_of(" \t\r\n") == std::string::npos)
-            throw Error("generate: prompt " + std::to_string(p + 1) + " is empty");
+    for (size_t p = 0; p < request.prompts.size(); ++p) validatePrompt(request.prompts[p], "generate: prompt " + std::to_string(p + 1));
 
     model::MotionModel& m = *model_;
-    const torch::Device device = m.device();
-    const features::FeatureLayout layout = m.codec().layout();
     const int samples = request.options.samplesPerPrompt;
-    const auto prompts = static_cast<int64_t>(request.prompts.size());
-    const int64_t batch = prompts * samples;
-
     GenerationResult result;
     result.frames = framesFor(request.seconds);
     const int latentLength = result.frames / m.tokenizer()->config().downFactor();
     torch::InferenceMode inference;
 
-    // Text: each distinct prompt once, repeated for its samples.
-    auto start = Clock::now();
-    const model::TextFeatures text = m.textEncoder()->encode(request.prompts);
-    const torch::Tensor rowPrompt = torch::arange(prompts, torch::kInt64).repeat_interleave(samples).to(device);
-    DecodeRequest decodeRequest;
-    decodeRequest.textFeatures = text.features.index_select(0, rowPrompt);
-    decodeRequest.textPadding = text.padding.index_select(0, rowPrompt);
-    decodeRequest.latentLengths = torch::full({batch}, latentLength, torch::kInt64);
-    finishDeviceWork(device);
-    result.timings.textEncodingMs = millisecondsSince(start);
+    const DecodeRequest decodeRequest = textRequest(request.prompts, samples, latentLength, result.timings);
+    const auto start = Clock::now();
+    MaskedDecoder decoder(m.transformer(), request.options.decoding);
+    const DecodeResult decoded = decoder.decode(decodeRequest, onStep, cancel);
+    result.timings.transformerMs = millisecondsSince(start);
+    result.status = decoded.status;
+    result.stepsCompleted = decoded.stepsCompleted;
+    if (decoded.status == DecodeStatus::Cancelled || cancelled(cancel)) {
+        result.status = DecodeStatus::Cancelled;
+        return result;
+    }
+    std::vector<motion::Motion> motions = motionsFromTokens(decoded.tokens, latentLength, result.frames, request.options.refine, result, cancel);
+    if (motions.empty()) {
+        result.status = DecodeStatus::Cancelled;
+        return result;
+    }
+    for (size_t i = 0; i < motions.size(); ++i)
+        result.motions.push_back({static_cast<int>(i) / samples, static_cast<int>(i) % samples, std::move(motions[i])});
+    return result;
+}
 
+GenerationResult Generator::inpaint(const InpaintRequest& request, const ProgressCallback& onStep, const std::atomic<bool>* cancel) {
+    request.options.validate();
+    validatePrompt(request.prompt, "inpaint: the prompt");
+    model::MotionModel& m = *model_;
+    const motion::Motion& clip = request.clip;
+    if (clip.jointCount() != m.skeleton().jointCount())
+        throw Error("inpaint: the clip has " + std::to_string(clip.jointCount()) + " joints, the model's skeleton " +
+                    std::to_string(m.skeleton().jointCount()));
+    for (int j = 0; j < clip.jointCount(); ++j)
+        if (clip.skeleton().joint(j).name != m.skeleton().joint(j).name)
+            throw Error("inpaint: joint " + std::to_string(j) + " of the clip is '" + clip.skeleton().joint(j).name + "', the model's is '" +
+                        m.skeleton().joint(j).name + "'");
+    if (std::abs(clip.fps() - m.fps()) > 1e-3f)
+        throw Error("inpaint: the clip runs at " + std::to_string(clip.fps()) + " fps, the model at " + std::to_string(m.fps()) +
+                    " fps (resample it first)");
+    const InpaintSegment segment =
+        chooseInpaintSegment(clip.frameCount(), request.firstFrame, request.lastFrame, m.maxFrames(), m.frameUnit());
+
+    const int samples = request.options.samplesPerPrompt;
+    GenerationResult result;
+    result.frames = clip.frameCount();
+    const int downFactor = m.tokenizer()->config().downFactor();
+    const int latentLength = segment.frames / downFactor;
+    const model::TokenLayout layout = m.transformer()->config().layout;
+    torch::InferenceMode inference;
+
+    // The clip's tokens: the segment re-encoded (canonical placement), normalised, tokenised.
+    auto start = Clock::now();
+    features::FeatureRows rows = m.codec().encode(clip.slice(segment.start, segment.frames));
+    m.stats().normalise(rows);
+    m.tokenizer()->eval();
+    const torch::Tensor frameLengths = torch::full({1}, segment.frames, torch::kInt64).to(m.device());
+    const torch::Tensor flat = model::flattenTokens(m.tokenizer()->encode(tensorOf({rows}, m.device()), frameLengths), layout).cpu();
+    const std::vector<bool> keep = keptSlots(layout, latentLength, downFactor, segment.windowFirst, segment.windowLast);
+    torch::Tensor keepMask = torch::zeros({1, layout.totalSlots()}, torch::kBool);
+    for (size_t s = 0; s < keep.size(); ++s) keepMask[0][static_cast<int64_t>(s)] = static_cast<bool>(keep[s]);
+    const double encodingMs = millisecondsSince(start);
+
+    DecodeRequest decodeRequest = textRequest({request.prompt}, samples, latentLength, result.timings);
+    result.timings.textEncodingMs += encodingMs;
+    decodeRequest.keepMask = keepMask.repeat({samples, 1});
+    decodeRequest.keepTokens = flat.masked_fill(~keepMask, 0).repeat({samples, 1});
     start = Clock::now();
     MaskedDecoder decoder(m.transformer(), request.options.decoding);
     const DecodeResult decoded = decoder.decode(decodeRequest, onStep, cancel);
@@ -111,45 +217,13 @@ GenerationResult Generator::generate(const GenerationRequest& request, const Pro
         result.status = DecodeStatus::Cancelled;
         return result;
     }
-
-    start = Clock::now();
-    const model::TokenLayout tokenLayout = m.transformer()->config().layout;
-    const int64_t codebook = m.transformer()->config().codebookSize;
-    const torch::Tensor codes = decoded.tokens.masked_fill(decoded.tokens >= codebook, -1);
-    std::vector<torch::Tensor> perScale = model::splitTokens(codes, tokenLayout, decodedLatentSteps(tokenLayout, latentLength));
-    for (torch::Tensor& t : perScale) t = t.to(device);
-    const torch::Tensor frameLengths = torch::full({batch}, result.frames, torch::kInt64).to(device);
-    const torch::Tensor normalised = m.tokenizer()->decode(perScale, frameLengths).narrow(1, 0, result.frames);
-    std::vector<features::FeatureRows> rows = rowsOf(normalised, layout);
-    std::vector<motion::Motion> motions;
-    for (features::FeatureRows& r : rows) {
-        m.stats().denormalise(r);
-        motions.push_back(m.codec().decode(r, m.fps()));
+    std::vector<motion::Motion> segments = motionsFromTokens(decoded.tokens, latentLength, segment.frames, request.options.refine, result, cancel);
+    if (segments.empty()) {
+        result.status = DecodeStatus::Cancelled;
+        return result;
     }
-    result.timings.decodingMs = millisecondsSince(start);
-
-    if (request.options.refine && m.hasRefiner()) {
-        if (cancelled(cancel)) {
-            result.status = DecodeStatus::Cancelled;
-            return result;
-        }
-        start = Clock::now();
-        std::vector<features::FeatureRows> extracted;
-        for (const motion::Motion& motion : motions) {
-            extracted.push_back(m.codec().encode(motion));
-            m.stats().normalise(extracted.back());
-        }
-        std::vector<features::FeatureRows> refined = rowsOf(m.refiner()->refine(tensorOf(extracted, device)), layout);
-        for (size_t i = 0; i < refined.size(); ++i) {
-            m.stats().denormalise(refined[i]);
-            motions[i] = m.codec().decode(refined[i], m.fps());
-        }
-        result.refined = true;
-        result.timings.refinementMs = millisecondsSince(start);
-    }
-
-    for (int64_t i = 0; i < batch; ++i)
-        result.motions.push_back({static_cast<int>(i / samples), static_cast<int>(i % samples), std::move(motions[i])});
+    for (size_t i = 0; i < segments.size(); ++i)
+        result.motions.push_back({0, static_cast<int>(i), composeInpainted(clip, segments[i], segment, request.fadeFrames)});
     return result;
 }
 

@@ -34,8 +34,21 @@ public:
     // Throws momask::Error for an empty prompt list, an empty prompt or invalid options.
     GenerationResult generate(const GenerationRequest& request, const ProgressCallback& onStep = {},
                               const std::atomic<bool>* cancel = nullptr);
+    // The same pipeline with the tokens outside the window kept (encoded from the clip by the
+    // motion tokenizer; progress counts them as fixed from the start). Throws momask::Error for a clip
+    // on another skeleton or frame rate, a window outside the clip or longer than the model's
+    // longest motion, an empty prompt or invalid options.
+    GenerationResult inpaint(const InpaintRequest& request, const ProgressCallback& onStep = {},
+                             const std::atomic<bool>* cancel = nullptr);
 
 private:
+    // Text features for `prompts`, each repeated `samples` times, with latent length n per row.
+    DecodeRequest textRequest(const std::vector<std::string>& prompts, int samples, int latentLength, GenerationTimings& timings);
+    // Decoded tokens [B, S] -> B motions of `frames` frames (canonical placement), refined when asked.
+    // Empty when cancelled before the refiner.
+    std::vector<motion::Motion> motionsFromTokens(const torch::Tensor& tokens, int latentLength, int frames, bool refine,
+                                                  GenerationResult& result, const std::atomic<bool>* cancel);
+
     std::shared_ptr<model::MotionModel> model_;
 };
 
