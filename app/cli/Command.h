@@ -14,5 +14,6 @@ void addBenchCommands(CLI::App& app);
 void addEvalCommands(CLI::App& app);
 void addCharacterCommands(CLI::App& app);
 void addExportCommands(CLI::App& app);
+void addTimelineCommands(CLI::App& app);
 
 }  // namespace momask::cli

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     momask::cli::addEvalCommands(app);
     momask::cli::addCharacterCommands(app);
     momask::cli::addExportCommands(app);
+    momask::cli::addTimelineCommands(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -3,6 +3,8 @@
 // Fig. 5: how much of each scale is already decided). Plain data, no torch, safe to hand to another
 // thread (it is passed as shared_ptr<const GenerationProgress>).
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <vector>
 
 namespace momask::generate {
@@ -23,5 +25,8 @@ struct GenerationProgress {
     // Fixed / valid tokens of one prompt over all scales, in [0, 1].
     double promptFraction(size_t prompt) const;
 };
+
+// Called on the generating thread after every decoding step.
+using ProgressCallback = std::function<void(std::shared_ptr<const GenerationProgress>)>;
 
 }  // namespace momask::generate

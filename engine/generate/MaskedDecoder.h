@@ -42,8 +42,6 @@ struct DecodeResult {
     torch::Tensor tokens;
 };
 
-using ProgressCallback = std::function<void(std::shared_ptr<const GenerationProgress>)>;
-
 class MaskedDecoder {
 public:
     MaskedDecoder(model::MaskedTransformer model, DecodeOptions options);
