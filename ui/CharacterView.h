@@ -35,6 +35,8 @@ public:
     // Guesses the mapping and builds the rig for motions on `skeleton` (a no-op for the same
     // skeleton). Throws momask::Error when nothing maps to the skeleton's root.
     void attach(const motion::Skeleton& skeleton);
+    // The rig for the attached skeleton (null when not attached or nothing maps).
+    const character::CharacterRig* rig() const { return rig_ ? &*rig_ : nullptr; }
     // [J] skinning matrices for a pose of the attached skeleton; empty when not attached.
     std::vector<glm::mat4> skinning(const motion::GlobalPose& pose) const;
     // Mapped joints / character joints, and whether the guess came from joint names.

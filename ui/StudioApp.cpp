@@ -48,8 +48,10 @@ int defaultGenerationThreads() {
 StudioApp::StudioApp(const StudioOptions& options)
     : settingsFile_(options.settingsFile),
       viewport_(notifications_),
-      job_(options.modelDir, options.generationThreads > 0 ? options.generationThreads : defaultGenerationThreads()) {
+      job_(options.modelDir, options.generationThreads > 0 ? options.generationThreads : defaultGenerationThreads()),
+      timeline_(notifications_, options.settingsFile.empty() ? std::filesystem::path() : options.settingsFile.parent_path()) {
     if (settingsFile_.empty()) return;
+    timeline_.recoverAutosave();
     std::string warning;
     settings_ = StudioSettings::load(settingsFile_, warning);
     if (!warning.empty()) notifications_.push(Notifications::Kind::Error, warning);
@@ -78,6 +80,7 @@ void StudioApp::readPanelSize(float PanelSizes::*member, bool height) {
 }
 
 void StudioApp::showMotion(motion::Motion m, std::string name) {
+    showingTimeline_ = false;
     track_.emplace(std::move(m));
     motionName_ = std::move(name);
     playback_.setDuration(track_->motion().durationSeconds(), track_->motion().fps());
@@ -91,6 +94,7 @@ bool StudioApp::openBvh(const std::string& path) {
     try {
         showMotion(motion::readBvh(path), std::filesystem::path(path).filename().string());
         variants_.clear();
+        shownSettings_.reset();
         std::snprintf(openPath_, sizeof openPath_, "%s", path.c_str());
         notifications_.push(Notifications::Kind::Info, "Opened " + motionName_);
         return true;
@@ -105,9 +109,62 @@ bool StudioApp::startGeneration() {
         notifications_.push(Notifications::Kind::Error, "A generation is already running; cancel it first");
         return false;
     }
+    jobForTimeline_ = false;
     progressPanel_.reset();
     seenState_ = job_.state();
     return true;
+}
+
+bool StudioApp::openProject(const std::string& path) {
+    if (!timeline_.open(path)) return false;
+    std::snprintf(projectPath_, sizeof projectPath_, "%s", path.c_str());
+    showTimelineTrack();
+    return true;
+}
+
+// The rendered timeline in the viewport, keeping the playhead where it was.
+void StudioApp::showTimelineTrack() {
+    shownRevision_ = timeline_.revision();
+    const timeline::RenderedTrack* rendered = timeline_.rendered();
+    if (!rendered) {
+        showingTimeline_ = false;
+        return;
+    }
+    const float time = showingTimeline_ ? playback_.time() : 0.0f;
+    const bool playing = playback_.playing();
+    track_.emplace(rendered->motion);
+    motionName_ = "timeline";
+    playback_.setDuration(track_->motion().durationSeconds(), track_->motion().fps());
+    playback_.seek(time);
+    playback_.setPlaying(playing);
+    viewport_.setTrack(&*track_);
+    if (!showingTimeline_) viewport_.frameCharacter(playback_.frame());
+    showingTimeline_ = true;
+}
+
+void StudioApp::handleTimelineAction(const TimelineAction& a) {
+    using Kind = TimelineAction::Kind;
+    if (a.kind == Kind::None) return;
+    if (a.kind == Kind::Seek) {
+        if (!showingTimeline_) showTimelineTrack();
+        playback_.setPlaying(false);
+        playback_.seek(static_cast<float>(a.frame) / playback_.fps());
+        return;
+    }
+    if (a.kind == Kind::Regenerate || a.kind == Kind::RegenerateRange || a.kind == Kind::GenerateInbetween) {
+        generate::GenerationTask task = timeline_.taskFor(a, promptPanel_.settings(), pending_);
+        if (!task) return;
+        if (!job_.start(std::move(task))) {
+            notifications_.push(Notifications::Kind::Error, "A generation is already running; cancel it first");
+            return;
+        }
+        jobForTimeline_ = true;
+        progressPanel_.reset();
+        seenState_ = job_.state();
+        return;
+    }
+    const motion::Motion* current = track_ && !showingTimeline_ ? &track_->motion() : nullptr;
+    timeline_.apply(a, current, motionName_, shownSettings_);
 }
 
 void StudioApp::pollGeneration() {
@@ -115,8 +172,17 @@ void StudioApp::pollGeneration() {
     const generate::JobState state = job_.state();
     if (state == seenState_) return;
     seenState_ = state;
-    if (state == generate::JobState::Finished) {
+    if (state == generate::JobState::Finished && jobForTimeline_) {
         if (std::optional<generate::GenerationResult> result = job_.takeResult()) {
+            const double ms = result->timings.totalMs();
+            timeline_.finish(pending_, std::move(*result));
+            timelinePanel_.forget();
+            notifications_.push(Notifications::Kind::Info, "The model finished in " + std::to_string(static_cast<int>(ms)) + " ms");
+        }
+    } else if (state == generate::JobState::Finished) {
+        if (std::optional<generate::GenerationResult> result = job_.takeResult()) {
+            const PromptSettings& s = promptPanel_.settings();
+            shownSettings_ = timeline::GenerationSettings{s.prompt, s.seconds, static_cast<std::uint64_t>(s.seed), s.steps, s.guidance};
             variants_ = std::move(result->motions);
             variant_ = 0;
             if (!variants_.empty()) showMotion(variants_[0].motion, "variant 1");
@@ -141,6 +207,16 @@ void StudioApp::handleShortcuts() {
     if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow))) playback_.step(-1);
     // ImGui 1.86 names only a few letter keys (not F); the GLFW backend indexes keys by GLFW codes, which are ASCII for letters.
     if (ImGui::IsKeyPressed('F')) viewport_.frameCharacter(playback_.frame());
+    if (io.KeyCtrl && ImGui::IsKeyPressed('Z')) {
+        if (io.KeyShift) timeline_.redo();
+        else timeline_.undo();
+        timelinePanel_.forget();
+    }
+    if (io.KeyCtrl && ImGui::IsKeyPressed('Y')) {
+        timeline_.redo();
+        timelinePanel_.forget();
+    }
+    if (io.KeyCtrl && ImGui::IsKeyPressed('S') && timeline_.projectPath()) timeline_.save(*timeline_.projectPath());
 }
 
 void StudioApp::drawMenu() {
@@ -214,14 +290,56 @@ void StudioApp::drawRightPanel() {
         ImGui::TextDisabled("No motion loaded");
     }
     viewport_.drawProperties();
+    drawProjectSection();
     ImGui::End();
+}
+
+void StudioApp::drawProjectSection() {
+    if (!ImGui::CollapsingHeader("Project and export", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    ImGui::SetNextItemWidth(-1);
+    ImGui::InputTextWithHint("##project", "project.momask", projectPath_, sizeof projectPath_);
+    if (ImGui::Button("Open")) openProject(projectPath_);
+    ImGui::SameLine();
+    if (ImGui::Button(timeline_.modified() ? "Save *" : "Save")) timeline_.save(projectPath_);
+    ImGui::SameLine();
+    if (ImGui::Button("New")) {
+        timeline_.clear();
+        showingTimeline_ = false;
+    }
+    ImGui::BeginDisabled(!timeline_.rendered());
+    ImGui::SetNextItemWidth(-1);
+    ImGui::InputTextWithHint("##export", "out.glb or out.bvh", exportPath_, sizeof exportPath_);
+    ImGui::Checkbox("metres", &exportMetres_);
+    ImGui::SameLine();
+    bool inPlace = !exportOptions_.rootMotion;
+    if (ImGui::Checkbox("in place", &inPlace)) exportOptions_.rootMotion = !inPlace;
+    ImGui::SameLine();
+    ImGui::Checkbox("plant feet", &exportOptions_.footSkateCleanup);
+    if (ImGui::Button("Export timeline") && viewport_.character()) {
+        exportOptions_.units = exportMetres_ ? timeline::LengthUnit::Metres : timeline::LengthUnit::Centimetres;
+        const CharacterView& c = *viewport_.character();
+        const bool ownJoints = showingTimeline_ && c.rig();
+        timeline_.exportTrack(exportPath_, exportOptions_, c.mesh(), ownJoints ? c.rig() : nullptr);
+    }
+    ImGui::EndDisabled();
+}
+
+void StudioApp::drawTimeline() {
+    const bool busy = job_.busy();
+    const TimelineAction a = timelinePanel_.draw(timeline_.timeline(), timeline_.rendered(), showingTimeline_ ? playback_.frame() : 0, busy,
+                                                 track_.has_value() && !showingTimeline_);
+    handleTimelineAction(a);
+    if (timeline_.rendered() && !showingTimeline_) {
+        ImGui::SameLine();
+        if (ImGui::SmallButton("Play timeline")) showTimelineTrack();
+    }
 }
 
 void StudioApp::drawBottomPanel() {
     const PanelRects r = layout(settings_.panels);
     ImGui::SetNextWindowPos(r.bottomPos);
     ImGui::SetNextWindowSize(r.bottomSize);
-    ImGui::Begin("Playback", nullptr, kPanelFlags);
+    ImGui::Begin("Playback and timeline", nullptr, kPanelFlags);
     readPanelSize(&PanelSizes::bottom, true);
     if (ImGui::Button(playback_.playing() ? "Pause" : "Play")) playback_.togglePlay();
     ImGui::SameLine();
@@ -238,6 +356,8 @@ void StudioApp::drawBottomPanel() {
         playback_.setPlaying(false);
         playback_.seek(t);
     }
+    ImGui::Separator();
+    drawTimeline();
     ImGui::End();
 }
 
@@ -254,6 +374,8 @@ void StudioApp::drawViewport() {
 
 void StudioApp::frame(float dt, double now) {
     pollGeneration();
+    if (showingTimeline_ && shownRevision_ != timeline_.revision()) showTimelineTrack();
+    timeline_.autosaveIfDue(now);
     playback_.advance(dt);
     handleShortcuts();
     drawMenu();

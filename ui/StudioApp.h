@@ -14,6 +14,8 @@
 #include "ui/Playback.h"
 #include "ui/PromptPanel.h"
 #include "ui/StudioSettings.h"
+#include "ui/TimelineController.h"
+#include "ui/TimelinePanel.h"
 #include "ui/ViewportPanel.h"
 
 namespace momask::ui {
@@ -33,6 +35,9 @@ public:
     // What the Generate button does: starts the prompt panel's request on the worker. False (with a
     // notification) while a generation runs. The result arrives in a later frame().
     bool startGeneration();
+    // Opens a .momask project into the timeline and shows it; errors become notifications.
+    bool openProject(const std::string& path);
+    TimelineController& timeline() { return timeline_; }
     // Writes the remembered layout and options (StudioSettings) now; errors become notifications.
     void saveSettings();
     // One UI frame: input, panels, viewport rendering. dt in seconds.
@@ -60,6 +65,10 @@ private:
     void pollGeneration();
     void showMotion(motion::Motion motion, std::string name);
     void readPanelSize(float PanelSizes::*member, bool height);
+    void drawTimeline();
+    void drawProjectSection();
+    void handleTimelineAction(const TimelineAction& action);
+    void showTimelineTrack();
 
     std::filesystem::path settingsFile_;
     StudioSettings settings_;
@@ -75,6 +84,17 @@ private:
     generate::JobState seenState_ = generate::JobState::Idle;
     std::vector<generate::GeneratedMotion> variants_;   // of the last generation
     int variant_ = 0;                                   // shown variant
+    std::optional<timeline::GenerationSettings> shownSettings_;   // how the shown motion was generated
+
+    TimelineController timeline_;
+    TimelinePanel timelinePanel_;
+    bool showingTimeline_ = false;   // the viewport plays the rendered timeline (else the shown clip)
+    int shownRevision_ = -1;         // timeline revision in the viewport
+    bool jobForTimeline_ = false;    // the running job's result goes to the timeline
+    PendingTimelineEdit pending_;
+    char projectPath_[1024] = {}, exportPath_[1024] = {};
+    timeline::ExportOptions exportOptions_;
+    bool exportMetres_ = true;
 };
 
 }  // namespace momask::ui

@@ -13,7 +13,7 @@
 namespace momask::ui {
 
 struct PanelSizes {
-    float left = 340.0f, right = 280.0f, bottom = 150.0f;   // pixels before the DPI scale
+    float left = 340.0f, right = 280.0f, bottom = 230.0f;   // pixels before the DPI scale
     void clamp();   // keeps every panel usable: 200..900, 160..900, 90..600
 };
 

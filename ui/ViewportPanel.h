@@ -38,6 +38,8 @@ public:
     void frameCharacter(int frame);
 
     ViewOptions& options() { return options_; }
+    // The drawn character (null when even the default one could not be loaded).
+    const CharacterView* character() const { return character_.get(); }
     const render::Framebuffer& target() const { return target_; }
     // A user's character file (empty path: back to the default mannequin); errors become notifications.
     bool loadCharacter(const std::string& path, float centimetresPerUnit);

@@ -42,6 +42,7 @@ struct Options {
     std::string character;
     float characterUnits = 100.0f;
     bool overlay = false;
+    std::string project;
     std::string benchmark;
     double benchmarkSeconds = 10.0;
     int benchmarkRounds = 3;
@@ -132,6 +133,7 @@ int main(int argc, char** argv) {
     cli.add_option("--seed", opt.seed, "random seed of the generation")->check(CLI::NonNegativeNumber);
     cli.add_option("--steps", opt.steps, "decoding steps")->check(CLI::PositiveNumber);
     cli.add_option("--variants", opt.variants, "motions generated together")->check(CLI::Range(1, 8));
+    cli.add_option("--project", opt.project, "a .momask project to open (its timeline plays)")->check(CLI::ExistingFile);
     cli.add_option("--character", opt.character, "a skinned .glb/.gltf character to drive instead of the default")
         ->check(CLI::ExistingFile);
     cli.add_option("--character-units", opt.characterUnits, "centimetres per unit of --character (glTF: metres = 100)")
@@ -194,6 +196,7 @@ int main(int argc, char** argv) {
         momask::ui::StudioApp app(momask::ui::StudioOptions{opt.model, 0, settings});
         if (!opt.character.empty() && !app.viewport().loadCharacter(opt.character, opt.characterUnits) && !opt.screenshot.empty()) rc = 1;
         if (!opt.open.empty() && !app.openBvh(opt.open) && !opt.screenshot.empty()) rc = 1;
+        if (!opt.project.empty() && !app.openProject(opt.project) && !opt.screenshot.empty()) rc = 1;
         if (opt.frame >= 0) {
             app.playback().setPlaying(false);
             app.playback().seek(static_cast<float>(opt.frame) / app.playback().fps());

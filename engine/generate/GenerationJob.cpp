@@ -1,6 +1,5 @@
 #include "engine/generate/GenerationJob.h"
 
-#include <atomic>
 #include <condition_variable>
 #include <mutex>
 
@@ -54,13 +53,13 @@ struct GenerationJob::Shared {
         maxSeconds = loaded->maxFrames() / static_cast<double>(loaded->fps());
     }
 
-    void run(const GenerationRequest& request) {
+    void run(const GenerationTask& task) {
         try {
             if (threads > 0) torch::set_num_threads(threads);
             if (!generator) load();
             set(JobState::Running);
-            GenerationResult r = generator->generate(
-                request,
+            GenerationResult r = task(
+                *generator,
                 [this](std::shared_ptr<const GenerationProgress> p) {
                     std::lock_guard<std::mutex> lock(mutex);
                     progress = std::move(p);
@@ -93,6 +92,12 @@ GenerationJob::~GenerationJob() {
 }
 
 bool GenerationJob::start(GenerationRequest request) {
+    return start([request = std::move(request)](Generator& g, const ProgressCallback& onStep, const std::atomic<bool>* cancel) {
+        return g.generate(request, onStep, cancel);
+    });
+}
+
+bool GenerationJob::start(GenerationTask task) {
     {
         std::lock_guard<std::mutex> lock(shared_->mutex);
         if (shared_->state == JobState::Loading || shared_->state == JobState::Running) return false;
@@ -103,7 +108,7 @@ bool GenerationJob::start(GenerationRequest request) {
     }
     if (worker_.joinable()) worker_.join();   // the previous run has ended: its state was not busy
     shared_->cancel = false;
-    worker_ = std::thread([shared = shared_, request = std::move(request)] { shared->run(request); });
+    worker_ = std::thread([shared = shared_, task = std::move(task)] { shared->run(task); });
     return true;
 }
 

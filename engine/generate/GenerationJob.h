@@ -11,7 +11,9 @@
 // One generation at a time: start() refuses while one is loading or running. The loaded model is
 // kept for later requests. The destructor cancels and joins the worker. All methods are called from
 // one thread (the UI's); the worker only touches the shared state behind a mutex.
+#include <atomic>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -21,6 +23,12 @@
 #include "engine/generate/GenerationRequest.h"
 
 namespace momask::generate {
+
+class Generator;
+
+// A piece of work for the worker: anything that runs the loaded generator (generate, inpaint,
+// in-betweening) and reports like Generator::generate.
+using GenerationTask = std::function<GenerationResult(Generator&, const ProgressCallback&, const std::atomic<bool>*)>;
 
 enum class JobState {
     Idle,        // nothing started yet
@@ -43,6 +51,7 @@ public:
 
     // False (and nothing changes) while a generation is loading or running.
     bool start(GenerationRequest request);
+    bool start(GenerationTask task);
     void cancel();
     // Blocks until the job is not Loading or Running (scripted screenshots and tests).
     void wait();

@@ -12,6 +12,7 @@
 #include "engine/character/CharacterBuilder.h"
 #include "engine/character/GltfWriter.h"
 #include "engine/motion/Bvh.h"
+#include "engine/timeline/ProjectFile.h"
 
 namespace {
 
@@ -150,4 +151,29 @@ TEST(Studio, BrokenCharacterFileIsAnErrorNotACrash) {
                              dir / "log.txt");
     EXPECT_NE(rc, 0);
     EXPECT_TRUE(std::filesystem::exists(dir / "c.png"));
+}
+
+// A saved three-clip project opens on the timeline: the strip is drawn in the bottom panel and the
+// character plays the rendered track.
+TEST(Studio, ProjectOpensOnTheTimeline) {
+    const auto dir = momask::test::scratchDir();
+    const auto c = momask::test::bandaiLikeCharacter();
+    momask::timeline::Project project;
+    for (const auto& m : {momask::test::walkingMotion(c, 60, 30.0f), momask::test::wavingMotion(c, 60, 30.0f),
+                          momask::test::walkingMotion(c, 60, 30.0f)})
+        project.timeline.add(momask::timeline::Clip::fromMotion(std::make_shared<const momask::motion::Motion>(m), "clip"));
+    momask::timeline::saveProject(project, dir / "three.momask");
+    ASSERT_EQ(runStudio("--project '" + (dir / "three.momask").string() + "' --frame 70 --size 1280x720 --screenshot '" +
+                            (dir / "t.png").string() + "'",
+                        dir / "t.txt"),
+              0);
+    const Image img = loadPng(dir / "t.png");
+    EXPECT_GT(characterPixels(img, 320, 40, 960, 480), 3000) << "the timeline's motion is not on the character";
+    int stripPixels = 0;   // the clip boxes: saturated blue / green / brown blocks near the bottom
+    for (int y = 500; y < 720; ++y)
+        for (int x = 0; x < 1280; ++x) {
+            const unsigned char* p = img.at(x, y);
+            if ((p[2] > 150 && p[0] < 100) || (p[1] > 120 && p[0] < 110 && p[2] < 120)) ++stripPixels;
+        }
+    EXPECT_GT(stripPixels, 5000) << "no timeline strip";
 }
