@@ -2,34 +2,10 @@
 
 #include <imgui.h>
 
-#include "engine/character/BodyRoles.h"
 #include "engine/character/GltfReader.h"
-#include "engine/character/StandingPose.h"
+#include "engine/timeline/CharacterMapping.h"
 
 namespace momask::ui {
-namespace {
-
-// The default character's bind pose as local rotations: its reference pose for our skeleton.
-std::vector<glm::quat> bindRotations(const character::SkinnedMesh& mesh) {
-    std::vector<glm::quat> r;
-    for (const glm::mat4& local : mesh.restLocal) r.push_back(glm::normalize(glm::quat_cast(glm::mat3(local))));
-    return r;
-}
-
-bool sameLayout(const character::SkinnedMesh& mesh, const motion::Skeleton& skeleton) {
-    if (mesh.jointCount() != skeleton.jointCount()) return false;
-    for (int j = 0; j < skeleton.jointCount(); ++j)
-        if (mesh.jointNames[j] != skeleton.joint(j).name || mesh.jointParents[j] != skeleton.parent(j)) return false;
-    return true;
-}
-
-std::vector<glm::vec3> restPositions(const character::SkinnedMesh& mesh) {
-    std::vector<glm::vec3> p;
-    for (const glm::mat4& w : character::restWorld(mesh)) p.push_back(glm::vec3(w[3]));
-    return p;
-}
-
-}  // namespace
 
 CharacterView::CharacterView(character::SkinnedMesh defaultCharacter) : default_(std::move(defaultCharacter)) { default_.validate(); }
 
@@ -69,14 +45,10 @@ bool CharacterView::takeMeshChanged() {
 
 void CharacterView::attach(const motion::Skeleton& skeleton) {
     if (skeleton_ && skeleton_->sameAs(skeleton)) return;
-    const character::BodyRoleMap source = character::skeletonRoles(skeleton);
-    reference_ = sameLayout(default_, skeleton) ? bindRotations(default_) : character::standingPose(skeleton, source);
-    const character::SkinnedMesh& m = mesh();
-    const character::BodyRoleGuess guess = character::guessBodyRoles(m.jointNames, m.jointParents, restPositions(m));
-    byNames_ = guess.fromNames;
+    reference_ = timeline::referencePose(skeleton, &default_);
     skeleton_ = skeleton;
     rig_.reset();
-    rebuild(character::mapJointsByRole(guess.roles, m.jointCount(), source));
+    rebuild(timeline::characterJointMapping(mesh(), skeleton));
 }
 
 void CharacterView::rebuild(std::vector<int> sourceOf) {

@@ -4,9 +4,9 @@
 // joint mapping from the character to the motion's skeleton (guessed by body roles, editable
 // joint by joint), and the CharacterRig that turns a motion pose into skinning matrices.
 //
-// Reference pose of the motion skeleton: the default character's bind pose when the motion uses its
-// skeleton (names and parents; our models' motions and the Bandai Namco data), so the default
-// character reproduces motions exactly; otherwise StandingPose of that skeleton.
+// Mapping and reference pose as everywhere else (timeline/CharacterMapping.h): the reference is the
+// default character's bind pose when the motion uses its skeleton (our models' motions and the
+// Bandai Namco data), so the default character reproduces motions exactly; otherwise StandingPose.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -39,9 +39,8 @@ public:
     const character::CharacterRig* rig() const { return rig_ ? &*rig_ : nullptr; }
     // [J] skinning matrices for a pose of the attached skeleton; empty when not attached.
     std::vector<glm::mat4> skinning(const motion::GlobalPose& pose) const;
-    // Mapped joints / character joints, and whether the guess came from joint names.
+    // Character joints that follow a joint of the motion.
     int mappedJoints() const;
-    bool mappedByNames() const { return byNames_; }
 
     // ImGui editor of the mapping (one combo per character joint), in the current window.
     // Returns false and sets `error` when an edit could not be applied (the previous rig stays).
@@ -57,7 +56,6 @@ private:
     std::optional<motion::Skeleton> skeleton_;   // attached
     std::optional<character::CharacterRig> rig_;
     std::vector<glm::quat> reference_;           // of the attached skeleton
-    bool byNames_ = false;
 };
 
 }  // namespace momask::ui

@@ -111,9 +111,8 @@ bool ViewportPanel::loadCharacter(const std::string& path, float centimetresPerU
         std::snprintf(characterPath_, sizeof characterPath_, "%s", path.c_str());
         char text[256];
         if (track_)
-            std::snprintf(text, sizeof text, "%s: %d of %d joints follow the motion (mapped by %s)", character_->name().c_str(),
-                          character_->mappedJoints(), character_->mesh().jointCount(),
-                          character_->mappedByNames() ? "joint names" : "the rest pose's structure");
+            std::snprintf(text, sizeof text, "%s: %d of %d joints follow the motion", character_->name().c_str(),
+                          character_->mappedJoints(), character_->mesh().jointCount());
         else
             std::snprintf(text, sizeof text, "%s: %d joints; it follows the next motion", character_->name().c_str(),
                           character_->mesh().jointCount());

@@ -9,9 +9,11 @@
 #include <vector>
 
 #include "app/cli/Command.h"
+#include "engine/character/StandingPose.h"
 #include "engine/generate/Generator.h"
 #include "engine/generate/Inbetweening.h"
 #include "engine/motion/Bvh.h"
+#include "engine/motion/ForwardKinematics.h"
 #include "engine/timeline/ProjectFile.h"
 #include "engine/timeline/SeamReport.h"
 #include "engine/util/Error.h"
@@ -103,10 +105,27 @@ void inpaint(const InpaintArgs& a) {
         double& slot = t >= r.firstFrame && t < r.lastFrame ? inside : outside;
         slot = std::max(slot, d);
     }
+    // What changed inside the window, in numbers anyone can check against the prompt.
+    const character::BodyRoleMap roles = character::skeletonRoles(out.skeleton());
+    const int hands[2] = {roles[static_cast<int>(character::BodyRole::HandL)], roles[static_cast<int>(character::BodyRole::HandR)]};
+    auto describe = [&](const motion::Motion& m) {
+        const std::vector<std::vector<glm::vec3>> p = motion::jointPositions(m);
+        float highest = -1e9f, travel = 0.0f;
+        for (int t = r.firstFrame; t < r.lastFrame; ++t) {
+            for (int h : hands)
+                if (h >= 0) highest = std::max(highest, p[t][h].y);
+            if (t > r.firstFrame) travel += glm::length(glm::vec2(p[t][0].x - p[t - 1][0].x, p[t][0].z - p[t - 1][0].z));
+        }
+        return std::pair<float, float>(highest, travel);
+    };
+    const auto [handBefore, travelBefore] = describe(r.clip);
+    const auto [handAfter, travelAfter] = describe(out);
     motion::writeBvh(out, a.out);
     std::printf("%s: frames [%d, %d) regenerated as \"%s\" in %.0f ms\n", a.out.c_str(), r.firstFrame, r.lastFrame, a.prompt.c_str(),
                 g.timings.totalMs());
     std::printf("largest change outside the window %.6f, inside %.3f (cm or quaternion units)\n", outside, inside);
+    std::printf("inside the window: highest hand %.1f cm (was %.1f), root travel %.1f cm (was %.1f)\n", handAfter, handBefore, travelAfter,
+                travelBefore);
 }
 
 }  // namespace

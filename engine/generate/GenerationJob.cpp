@@ -3,6 +3,10 @@
 #include <condition_variable>
 #include <mutex>
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include "engine/generate/Generator.h"
 #include "engine/model/MotionModel.h"
 
@@ -18,6 +22,10 @@ const char* jobStateName(JobState state) {
         case JobState::Failed: return "failed";
     }
     return "?";
+}
+
+namespace {
+constexpr int kWorkerNice = 10;
 }
 
 struct GenerationJob::Shared {
@@ -54,6 +62,10 @@ struct GenerationJob::Shared {
     }
 
     void run(const GenerationTask& task) {
+        // The UI thread (and the GL driver's threads) come first: the worker, and the torch threads
+        // it starts, run at a lower priority (Linux nice is per thread and inherited), so frames stay
+        // smooth while the model uses the idle cores.
+        setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), kWorkerNice);
         try {
             if (threads > 0) torch::set_num_threads(threads);
             if (!generator) load();

@@ -9,7 +9,7 @@
 //   job.cancel();                           // the worker stops before its next decoding step
 //
 // One generation at a time: start() refuses while one is loading or running. The loaded model is
-// kept for later requests. The destructor cancels and joins the worker. All methods are called from
+// kept for later requests. The worker runs at nice 10 (the UI first). The destructor cancels and joins the worker. All methods are called from
 // one thread (the UI's); the worker only touches the shared state behind a mutex.
 #include <atomic>
 #include <filesystem>

@@ -131,6 +131,22 @@ std::vector<motion::Motion> Generator::motionsFromTokens(const torch::Tensor& to
     return motions;
 }
 
+std::vector<motion::Motion> Generator::decodeMotions(const DecodeRequest& request, const GenerationOptions& options, int latentLength,
+                                                     int frames, GenerationResult& result, const ProgressCallback& onStep,
+                                                     const std::atomic<bool>* cancel) {
+    const auto start = Clock::now();
+    MaskedDecoder decoder(model_->transformer(), options.decoding);
+    const DecodeResult decoded = decoder.decode(request, onStep, cancel);
+    result.timings.transformerMs = millisecondsSince(start);
+    result.status = decoded.status;
+    result.stepsCompleted = decoded.stepsCompleted;
+    std::vector<motion::Motion> motions;
+    if (decoded.status == DecodeStatus::Completed && !cancelled(cancel))
+        motions = motionsFromTokens(decoded.tokens, latentLength, frames, options.refine, result, cancel);
+    if (motions.empty()) result.status = DecodeStatus::Cancelled;
+    return motions;
+}
+
 GenerationResult Generator::generate(const GenerationRequest& request, const ProgressCallback& onStep,
                                      const std::atomic<bool>* cancel) {
     request.options.validate();
@@ -145,21 +161,8 @@ GenerationResult Generator::generate(const GenerationRequest& request, const Pro
     torch::InferenceMode inference;
 
     const DecodeRequest decodeRequest = textRequest(request.prompts, samples, latentLength, result.timings);
-    const auto start = Clock::now();
-    MaskedDecoder decoder(m.transformer(), request.options.decoding);
-    const DecodeResult decoded = decoder.decode(decodeRequest, onStep, cancel);
-    result.timings.transformerMs = millisecondsSince(start);
-    result.status = decoded.status;
-    result.stepsCompleted = decoded.stepsCompleted;
-    if (decoded.status == DecodeStatus::Cancelled || cancelled(cancel)) {
-        result.status = DecodeStatus::Cancelled;
-        return result;
-    }
-    std::vector<motion::Motion> motions = motionsFromTokens(decoded.tokens, latentLength, result.frames, request.options.refine, result, cancel);
-    if (motions.empty()) {
-        result.status = DecodeStatus::Cancelled;
-        return result;
-    }
+    std::vector<motion::Motion> motions =
+        decodeMotions(decodeRequest, request.options, latentLength, result.frames, result, onStep, cancel);
     for (size_t i = 0; i < motions.size(); ++i)
         result.motions.push_back({static_cast<int>(i) / samples, static_cast<int>(i) % samples, std::move(motions[i])});
     return result;
@@ -192,7 +195,7 @@ GenerationResult Generator::inpaint(const InpaintRequest& request, const Progres
     torch::InferenceMode inference;
 
     // The clip's tokens: the segment re-encoded (canonical placement), normalised, tokenised.
-    auto start = Clock::now();
+    const auto start = Clock::now();
     features::FeatureRows rows = m.codec().encode(clip.slice(segment.start, segment.frames));
     m.stats().normalise(rows);
     m.tokenizer()->eval();
@@ -207,21 +210,8 @@ GenerationResult Generator::inpaint(const InpaintRequest& request, const Progres
     result.timings.textEncodingMs += encodingMs;
     decodeRequest.keepMask = keepMask.repeat({samples, 1});
     decodeRequest.keepTokens = flat.masked_fill(~keepMask, 0).repeat({samples, 1});
-    start = Clock::now();
-    MaskedDecoder decoder(m.transformer(), request.options.decoding);
-    const DecodeResult decoded = decoder.decode(decodeRequest, onStep, cancel);
-    result.timings.transformerMs = millisecondsSince(start);
-    result.status = decoded.status;
-    result.stepsCompleted = decoded.stepsCompleted;
-    if (decoded.status == DecodeStatus::Cancelled || cancelled(cancel)) {
-        result.status = DecodeStatus::Cancelled;
-        return result;
-    }
-    std::vector<motion::Motion> segments = motionsFromTokens(decoded.tokens, latentLength, segment.frames, request.options.refine, result, cancel);
-    if (segments.empty()) {
-        result.status = DecodeStatus::Cancelled;
-        return result;
-    }
+    std::vector<motion::Motion> segments =
+        decodeMotions(decodeRequest, request.options, latentLength, segment.frames, result, onStep, cancel);
     for (size_t i = 0; i < segments.size(); ++i)
         result.motions.push_back({0, static_cast<int>(i), composeInpainted(clip, segments[i], segment, request.fadeFrames)});
     return result;

@@ -44,6 +44,11 @@ public:
 private:
     // Text features for `prompts`, each repeated `samples` times, with latent length n per row.
     DecodeRequest textRequest(const std::vector<std::string>& prompts, int samples, int latentLength, GenerationTimings& timings);
+    // Masked decoding of `request`, then motionsFromTokens; sets the result's status, steps and
+    // timings. Empty (status Cancelled) when cancelled.
+    std::vector<motion::Motion> decodeMotions(const DecodeRequest& request, const GenerationOptions& options, int latentLength,
+                                              int frames, GenerationResult& result, const ProgressCallback& onStep,
+                                              const std::atomic<bool>* cancel);
     // Decoded tokens [B, S] -> B motions of `frames` frames (canonical placement), refined when asked.
     // Empty when cancelled before the refiner.
     std::vector<motion::Motion> motionsFromTokens(const torch::Tensor& tokens, int latentLength, int frames, bool refine,
