@@ -9,9 +9,12 @@ namespace momask::ui {
 
 CharacterView::CharacterView(character::SkinnedMesh defaultCharacter) : default_(std::move(defaultCharacter)) { default_.validate(); }
 
-void CharacterView::loadUser(const std::filesystem::path& file, float centimetresPerUnit) {
+void CharacterView::loadUser(const std::filesystem::path& file, float centimetresPerUnit, const timeline::JointNameMap& names) {
     character::SkinnedMesh mesh = character::readGltf(file, {centimetresPerUnit});
     user_ = std::move(mesh);
+    userFile_ = file;
+    userUnits_ = centimetresPerUnit;
+    savedNames_ = names;
     name_ = file.filename().string();
     meshChanged_ = true;
     if (std::optional<motion::Skeleton> s = std::move(skeleton_)) {
@@ -20,6 +23,7 @@ void CharacterView::loadUser(const std::filesystem::path& file, float centimetre
             attach(*s);
         } catch (...) {
             user_.reset();   // a character our motions cannot drive is not taken
+            savedNames_.clear();
             name_ = "default mannequin";
             attach(*s);
             throw;
@@ -29,6 +33,7 @@ void CharacterView::loadUser(const std::filesystem::path& file, float centimetre
 
 void CharacterView::useDefault() {
     user_.reset();
+    savedNames_.clear();
     name_ = "default mannequin";
     meshChanged_ = true;
     if (std::optional<motion::Skeleton> s = std::move(skeleton_)) {
@@ -48,7 +53,22 @@ void CharacterView::attach(const motion::Skeleton& skeleton) {
     reference_ = timeline::referencePose(skeleton, &default_);
     skeleton_ = skeleton;
     rig_.reset();
-    rebuild(timeline::characterJointMapping(mesh(), skeleton));
+    try {
+        rebuild(timeline::characterJointMapping(mesh(), skeleton, savedNames_));
+    } catch (const std::exception&) {
+        if (savedNames_.empty()) throw;
+        savedNames_.clear();   // a saved mapping that does not fit this skeleton: guess instead
+        rebuild(timeline::characterJointMapping(mesh(), skeleton));
+    }
+}
+
+std::optional<timeline::CharacterBinding> CharacterView::binding() const {
+    if (!user_) return std::nullopt;
+    timeline::CharacterBinding b;
+    b.file = userFile_;
+    b.centimetresPerUnit = userUnits_;
+    if (rig_ && skeleton_) b.jointMap = timeline::jointNameMap(*user_, *skeleton_, rig_->sourceOf());
+    return b;
 }
 
 void CharacterView::rebuild(std::vector<int> sourceOf) {

@@ -14,6 +14,8 @@
 
 #include "engine/character/CharacterRig.h"
 #include "engine/character/SkinnedMesh.h"
+#include "engine/timeline/CharacterMapping.h"
+#include "engine/timeline/Project.h"
 #include "engine/motion/Skeleton.h"
 
 namespace momask::ui {
@@ -22,9 +24,11 @@ class CharacterView {
 public:
     explicit CharacterView(character::SkinnedMesh defaultCharacter);
 
-    // Loads a user's character (lengths in the file times centimetresPerUnit); throws momask::Error
-    // naming the file and keeps the current character.
-    void loadUser(const std::filesystem::path& file, float centimetresPerUnit);
+    // Loads a user's character (lengths in the file times centimetresPerUnit) with a saved joint
+    // mapping (empty: guessed); throws momask::Error naming the file and keeps the current character.
+    void loadUser(const std::filesystem::path& file, float centimetresPerUnit, const timeline::JointNameMap& names = {});
+    // What a project saves about a user's character (none for the default mannequin).
+    std::optional<timeline::CharacterBinding> binding() const;
     void useDefault();
 
     const character::SkinnedMesh& mesh() const { return user_ ? *user_ : default_; }
@@ -51,6 +55,9 @@ private:
 
     character::SkinnedMesh default_;
     std::optional<character::SkinnedMesh> user_;
+    std::filesystem::path userFile_;
+    float userUnits_ = 100.0f;
+    timeline::JointNameMap savedNames_;          // the mapping to apply at the next attach
     std::string name_ = "default mannequin";
     bool meshChanged_ = true;
     std::optional<motion::Skeleton> skeleton_;   // attached

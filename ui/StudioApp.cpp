@@ -116,7 +116,9 @@ bool StudioApp::startGeneration() {
 }
 
 bool StudioApp::openProject(const std::string& path) {
-    if (!timeline_.open(path)) return false;
+    std::optional<timeline::CharacterBinding> character;
+    if (!timeline_.open(path, character)) return false;
+    if (character) viewport_.loadCharacter(character->file.string(), character->centimetresPerUnit, character->jointMap);
     std::snprintf(projectPath_, sizeof projectPath_, "%s", path.c_str());
     showTimelineTrack();
     return true;
@@ -216,7 +218,7 @@ void StudioApp::handleShortcuts() {
         timeline_.redo();
         timelinePanel_.forget();
     }
-    if (io.KeyCtrl && ImGui::IsKeyPressed('S') && timeline_.projectPath()) timeline_.save(*timeline_.projectPath());
+    if (io.KeyCtrl && ImGui::IsKeyPressed('S') && timeline_.projectPath()) saveProject(*timeline_.projectPath());
 }
 
 void StudioApp::drawMenu() {
@@ -294,19 +296,23 @@ void StudioApp::drawRightPanel() {
     ImGui::End();
 }
 
+bool StudioApp::saveProject(const std::filesystem::path& file) {
+    return timeline_.save(file, viewport_.character() ? viewport_.character()->binding() : std::nullopt);
+}
+
 void StudioApp::drawProjectSection() {
     if (!ImGui::CollapsingHeader("Project and export", ImGuiTreeNodeFlags_DefaultOpen)) return;
     ImGui::SetNextItemWidth(-1);
     ImGui::InputTextWithHint("##project", "project.momask", projectPath_, sizeof projectPath_);
     if (ImGui::Button("Open")) openProject(projectPath_);
     ImGui::SameLine();
-    if (ImGui::Button(timeline_.modified() ? "Save *" : "Save")) timeline_.save(projectPath_);
+    if (ImGui::Button(timeline_.modified() ? "Save *" : "Save")) saveProject(projectPath_);
     ImGui::SameLine();
     if (ImGui::Button("New")) {
         timeline_.clear();
         showingTimeline_ = false;
     }
-    ImGui::BeginDisabled(!timeline_.rendered());
+    ImGui::BeginDisabled(!track_);
     ImGui::SetNextItemWidth(-1);
     ImGui::InputTextWithHint("##export", "out.glb or out.bvh", exportPath_, sizeof exportPath_);
     ImGui::Checkbox("metres", &exportMetres_);
@@ -315,11 +321,10 @@ void StudioApp::drawProjectSection() {
     if (ImGui::Checkbox("in place", &inPlace)) exportOptions_.rootMotion = !inPlace;
     ImGui::SameLine();
     ImGui::Checkbox("plant feet", &exportOptions_.footSkateCleanup);
-    if (ImGui::Button("Export timeline") && viewport_.character()) {
+    if (ImGui::Button(showingTimeline_ ? "Export timeline" : "Export this clip") && viewport_.character() && track_) {
         exportOptions_.units = exportMetres_ ? timeline::LengthUnit::Metres : timeline::LengthUnit::Centimetres;
-        const CharacterView& c = *viewport_.character();
-        const bool ownJoints = showingTimeline_ && c.rig();
-        timeline_.exportTrack(exportPath_, exportOptions_, c.mesh(), ownJoints ? c.rig() : nullptr);
+        const CharacterView& c = *viewport_.character();   // the rig is the one attached to the shown motion
+        timeline_.exportMotion(track_->motion(), exportPath_, exportOptions_, c.mesh(), c.rig());
     }
     ImGui::EndDisabled();
 }

@@ -37,6 +37,8 @@ public:
     bool startGeneration();
     // Opens a .momask project into the timeline and shows it; errors become notifications.
     bool openProject(const std::string& path);
+    // Saves the timeline and the character binding (file, units, joint mapping) to `file`.
+    bool saveProject(const std::filesystem::path& file);
     TimelineController& timeline() { return timeline_; }
     // Writes the remembered layout and options (StudioSettings) now; errors become notifications.
     void saveSettings();

@@ -170,9 +170,11 @@ void TimelineController::redo() {
     notifications_.push(Notifications::Kind::Info, "Redid " + undo_.undoLabel());
 }
 
-bool TimelineController::open(const std::filesystem::path& file) {
+bool TimelineController::open(const std::filesystem::path& file, std::optional<timeline::CharacterBinding>& character) {
     try {
         timeline::Project project = timeline::loadProject(file);
+        character = project.character;
+        if (character && character->file.is_relative()) character->file = file.parent_path() / character->file;
         undo_.reset(std::move(project.timeline));
         projectPath_ = file;
         changed();
@@ -188,10 +190,11 @@ bool TimelineController::open(const std::filesystem::path& file) {
     }
 }
 
-bool TimelineController::save(const std::filesystem::path& file) {
+bool TimelineController::save(const std::filesystem::path& file, const std::optional<timeline::CharacterBinding>& character) {
     try {
         timeline::Project project;
         project.timeline = timeline();
+        project.character = character;
         timeline::saveProject(project, file);
         projectPath_ = file;
         undo_.markSaved();
@@ -210,15 +213,11 @@ void TimelineController::clear() {
     changed();
 }
 
-bool TimelineController::exportTrack(const std::filesystem::path& file, const timeline::ExportOptions& options,
-                                     const character::SkinnedMesh& mesh, const character::CharacterRig* rig) {
-    if (!rendered_) {
-        notifications_.push(Notifications::Kind::Error, "Nothing to export: the timeline is empty");
-        return false;
-    }
+bool TimelineController::exportMotion(const motion::Motion& motion, const std::filesystem::path& file, const timeline::ExportOptions& options,
+                                      const character::SkinnedMesh& mesh, const character::CharacterRig* rig) {
     try {
-        if (file.extension() == ".glb") timeline::exportGlb(mesh, rig, rendered_->motion, file, options);
-        else if (file.extension() == ".bvh") timeline::exportBvh(rendered_->motion, file, options);
+        if (file.extension() == ".glb") timeline::exportGlb(mesh, rig, motion, file, options);
+        else if (file.extension() == ".bvh") timeline::exportBvh(motion, file, options);
         else throw Error(file.string() + ": export needs a .bvh or .glb file name");
         notifications_.push(Notifications::Kind::Info, "Exported " + file.string());
         return true;

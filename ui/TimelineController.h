@@ -9,6 +9,7 @@
 
 #include "engine/generate/GenerationJob.h"
 #include "engine/timeline/Export.h"
+#include "engine/timeline/Project.h"
 #include "engine/timeline/RenderedTrack.h"
 #include "engine/timeline/UndoStack.h"
 #include "ui/Notifications.h"
@@ -51,12 +52,14 @@ public:
     std::string undoLabel() const { return undo_.undoLabel(); }
     std::string redoLabel() const { return undo_.redoLabel(); }
 
-    bool open(const std::filesystem::path& file);
-    bool save(const std::filesystem::path& file);
+    // `character`: the project's character binding (relative paths resolved against the project's folder).
+    bool open(const std::filesystem::path& file, std::optional<timeline::CharacterBinding>& character);
+    bool save(const std::filesystem::path& file, const std::optional<timeline::CharacterBinding>& character);
     void clear();
-    // Exports the rendered track: .bvh, or .glb with `mesh` (rig: null when the mesh has the track's joints).
-    bool exportTrack(const std::filesystem::path& file, const timeline::ExportOptions& options, const character::SkinnedMesh& mesh,
-                     const character::CharacterRig* rig);
+    // Exports `motion` (the rendered track or one clip): .bvh, or .glb with `mesh` (rig: null when
+    // the mesh has the motion's joints).
+    bool exportMotion(const motion::Motion& motion, const std::filesystem::path& file, const timeline::ExportOptions& options,
+                      const character::SkinnedMesh& mesh, const character::CharacterRig* rig);
     // Writes the autosave when the timeline changed and `now - last autosave` >= 30 s (seconds).
     void autosaveIfDue(double now);
     // At startup: loads the unsaved timeline of a previous session from its autosave, if any.

@@ -103,11 +103,12 @@ void ViewportPanel::draw(int frame) {
     handleMouse();
 }
 
-bool ViewportPanel::loadCharacter(const std::string& path, float centimetresPerUnit) {
+bool ViewportPanel::loadCharacter(const std::string& path, float centimetresPerUnit, const timeline::JointNameMap& names) {
     if (!character_) return false;
     try {
         if (path.empty()) character_->useDefault();
-        else character_->loadUser(path, centimetresPerUnit);
+        else character_->loadUser(path, centimetresPerUnit, names);
+        characterUnits_ = centimetresPerUnit;
         std::snprintf(characterPath_, sizeof characterPath_, "%s", path.c_str());
         char text[256];
         if (track_)

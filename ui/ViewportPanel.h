@@ -42,7 +42,7 @@ public:
     const CharacterView* character() const { return character_.get(); }
     const render::Framebuffer& target() const { return target_; }
     // A user's character file (empty path: back to the default mannequin); errors become notifications.
-    bool loadCharacter(const std::string& path, float centimetresPerUnit);
+    bool loadCharacter(const std::string& path, float centimetresPerUnit, const timeline::JointNameMap& names = {});
     // The "Character" and "View" sections of the properties panel.
     void drawProperties();
 

@@ -69,7 +69,11 @@ TEST_F(TimelineControllerTest, SaveOpenAndAutosaveRecovery) {
         TimelineController c(notes, dir);
         addWalk(c, 60);
         addWalk(c, 40);
-        ASSERT_TRUE(c.save(dir / "p.momask"));
+        timeline::CharacterBinding binding;
+        binding.file = "characters/cmu.glb";   // relative to the project
+        binding.centimetresPerUnit = 1.0f;
+        binding.jointMap = {{"LeftHip", "UpperLeg_L"}};
+        ASSERT_TRUE(c.save(dir / "p.momask", binding));
         EXPECT_FALSE(c.modified());
         c.clear();
         addWalk(c, 30);
@@ -80,9 +84,14 @@ TEST_F(TimelineControllerTest, SaveOpenAndAutosaveRecovery) {
     next.recoverAutosave();
     EXPECT_EQ(next.timeline().clipCount(), 1) << "the unsaved timeline of the last session is back";
     TimelineController opened(notes, dir);
-    ASSERT_TRUE(opened.open(dir / "p.momask"));
+    std::optional<timeline::CharacterBinding> character;
+    ASSERT_TRUE(opened.open(dir / "p.momask", character));
     EXPECT_EQ(opened.timeline().clipCount(), 2);
-    EXPECT_FALSE(opened.open(dir / "missing.momask"));
+    ASSERT_TRUE(character.has_value()) << "the character and its mapping are saved with the project";
+    EXPECT_EQ(character->file, dir / "characters/cmu.glb");
+    EXPECT_FLOAT_EQ(character->centimetresPerUnit, 1.0f);
+    EXPECT_EQ(character->jointMap.at("LeftHip"), "UpperLeg_L");
+    EXPECT_FALSE(opened.open(dir / "missing.momask", character));
     EXPECT_EQ(opened.timeline().clipCount(), 2) << "a failed open keeps the timeline";
 }
 
