@@ -1,4 +1,4 @@
-// momask bvh info FILE | momask bvh roundtrip IN.bvh OUT.bvh | momask bvh roundtrip FOLDER
+// momask bvh info FILE | momask bvh roundtrip IN.bvh OUT.bvh | momask bvh roundtrip FOLDER | momask bvh retarget IN.bvh OUT.bvh
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -8,9 +8,13 @@
 
 #include "app/cli/Command.h"
 #include "app/cli/ProgressBar.h"
+#include "engine/character/GltfReader.h"
 #include "engine/features/FeatureCodec.h"
 #include "engine/features/RoundTrip.h"
 #include "engine/motion/Bvh.h"
+#include "engine/motion/ForwardKinematics.h"
+#include "engine/timeline/Retarget.h"
+#include "engine/util/AssetPaths.h"
 #include "engine/util/Error.h"
 
 namespace momask::cli {
@@ -83,6 +87,20 @@ void roundTripFolder(const std::string& folder) {
     if (!failures.empty()) throw Error(std::to_string(failures.size()) + " of " + std::to_string(files.size()) + " files failed");
 }
 
+void retargetFile(const std::string& in, const std::string& out, float fps) {
+    const motion::Motion take = motion::readBvh(in);
+    const character::SkinnedMesh ours = character::readGltf(findAsset("characters/default.glb"));
+    const motion::Motion result = timeline::retargetToOurSkeleton(take, ours, fps);
+    motion::writeBvh(result, out);
+    const std::vector<std::vector<glm::vec3>> p = motion::jointPositions(result);
+    float lowest = 1e9f;
+    for (const auto& frame : p)
+        for (const glm::vec3& joint : frame) lowest = std::min(lowest, joint.y);
+    std::printf("%s (%d joints, %d frames at %.3g fps) -> %s: our %d-joint skeleton, %d frames at %.3g fps, lowest joint %.1f cm\n",
+                in.c_str(), take.jointCount(), take.frameCount(), take.fps(), out.c_str(), result.jointCount(), result.frameCount(),
+                result.fps(), lowest);
+}
+
 }  // namespace
 
 void addBvhCommands(CLI::App& app) {
@@ -101,6 +119,15 @@ void addBvhCommands(CLI::App& app) {
         "checks every .bvh below it and prints the worst and mean error");
     roundtrip->add_option("IN", inPath, "input BVH, or a folder of them")->required()->check(CLI::ExistingPath);
     roundtrip->add_option("OUT", outPath, "output BVH (when IN is a file)");
+    static std::string retargetIn, retargetOut;
+    static float retargetFps = 30.0f;
+    CLI::App* retarget = bvh->add_subcommand(
+        "retarget", "A take on another humanoid skeleton (CMU, Mixamo, ...) onto our model skeleton, at our proportions");
+    retarget->add_option("IN", retargetIn, "input BVH")->required()->check(CLI::ExistingFile);
+    retarget->add_option("OUT", retargetOut, "output BVH on our skeleton")->required();
+    retarget->add_option("--fps", retargetFps, "frame rate of the output (the model's: 30)")->check(CLI::PositiveNumber);
+    retarget->callback([] { retargetFile(retargetIn, retargetOut, retargetFps); });
+
     roundtrip->callback([] {
         if (std::filesystem::is_directory(inPath)) {
             roundTripFolder(inPath);

@@ -67,20 +67,40 @@ std::vector<glm::quat> standingPose(const motion::Skeleton& skeleton, const Body
         return true;
     };
 
-    if (has({R::Spine, R::UpperLegL, R::UpperLegR})) {   // hips: spine up, legs' left-right axis +X
+    // The first non-degenerate direction from role `from` to one of `to` (zero-length bones, as in
+    // CMU's LHipJoint or LeftCollar, are skipped); zero when there is none.
+    auto direction = [&](const motion::GlobalPose& g, R from, std::initializer_list<R> to) {
+        for (R r : to)
+            if (roles[idx(r)] >= 0 && roles[idx(from)] >= 0) {
+                const glm::vec3 d = at(g, r) - at(g, from);
+                if (glm::length(d) > 1e-4f) return glm::normalize(d);
+            }
+        return glm::vec3(0.0f);
+    };
+    // Left-right axis from the first pair of partner roles that are apart.
+    auto across = [&](const motion::GlobalPose& g, std::initializer_list<std::pair<R, R>> pairs) {
+        for (const auto& [left, right] : pairs)
+            if (roles[idx(left)] >= 0 && roles[idx(right)] >= 0) {
+                const glm::vec3 d = at(g, left) - at(g, right);
+                if (glm::length(d) > 1e-4f) return glm::normalize(d);
+            }
+        return glm::vec3(0.0f);
+    };
+    // Turns `joint` so that its up and left-right axes become +Y and +X.
+    auto upright = [&](R joint, const glm::vec3& upDir, const glm::vec3& leftDir) {
+        if (glm::length(upDir) == 0.0f || glm::length(leftDir) == 0.0f || std::abs(glm::dot(upDir, leftDir)) > 0.99f) return;
+        turn(roles[idx(joint)], motion::quatBetweenFrames(upDir + 0.5f * leftDir, upDir - 0.5f * leftDir, up + glm::vec3(0.5f, 0, 0),
+                                                          up - glm::vec3(0.5f, 0, 0)));
+    };
+    {   // hips: spine up, legs' left-right axis +X
         const motion::GlobalPose g = posed();
-        const glm::vec3 spine = glm::normalize(at(g, R::Spine) - at(g, R::Hips));
-        const glm::vec3 lateral = at(g, R::UpperLegL) - at(g, R::UpperLegR);
-        turn(roles[idx(R::Hips)], motion::quatBetweenFrames(spine + 0.5f * lateral / glm::length(lateral), spine - 0.5f * lateral / glm::length(lateral),
-                                             up + glm::vec3(0.5f, 0, 0), up - glm::vec3(0.5f, 0, 0)));
+        upright(R::Hips, direction(g, R::Hips, {R::Spine, R::Chest, R::Neck, R::Head}),
+                across(g, {{R::UpperLegL, R::UpperLegR}, {R::LowerLegL, R::LowerLegR}}));
     }
-    if (has({R::Chest, R::Neck, R::ShoulderL, R::ShoulderR})) {   // chest: neck up, shoulders' axis +X
+    if (has({R::Chest})) {   // chest: neck up, shoulders' axis +X
         const motion::GlobalPose g = posed();
-        const glm::vec3 neck = glm::normalize(at(g, R::Neck) - at(g, R::Chest));
-        glm::vec3 lateral = at(g, R::ShoulderL) - at(g, R::ShoulderR);
-        lateral /= std::max(glm::length(lateral), 1e-6f);
-        turn(roles[idx(R::Chest)], motion::quatBetweenFrames(neck + 0.5f * lateral, neck - 0.5f * lateral, up + glm::vec3(0.5f, 0, 0),
-                                              up - glm::vec3(0.5f, 0, 0)));
+        upright(R::Chest, direction(g, R::Chest, {R::Neck, R::Head}),
+                across(g, {{R::ShoulderL, R::ShoulderR}, {R::UpperArmL, R::UpperArmR}, {R::LowerArmL, R::LowerArmR}}));
     }
     for (const Target& t : targets) {   // parents before children: the list runs down each chain
         if (!has({t.role, t.child})) continue;
@@ -88,10 +108,6 @@ std::vector<glm::quat> standingPose(const motion::Skeleton& skeleton, const Body
         const glm::vec3 bone = at(g, t.child) - at(g, t.role);
         if (glm::length(bone) < 1e-6f) continue;
         turn(roles[idx(t.role)], motion::quatBetween(glm::normalize(bone), glm::normalize(t.dir)));
-    }
-    if (has({R::Chest, R::Neck}) && !has({R::ShoulderL, R::ShoulderR})) {
-        const motion::GlobalPose g = posed();
-        turn(roles[idx(R::Chest)], motion::quatBetween(glm::normalize(at(g, R::Neck) - at(g, R::Chest)), up));
     }
     return local;
 }

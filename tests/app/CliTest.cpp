@@ -40,7 +40,7 @@ int lines(const std::string& s) {
 }  // namespace
 
 TEST(Cli, HelpOnEveryCommand) {
-    for (const std::string cmd : {"", "bvh", "bvh info", "bvh roundtrip", "dataset", "dataset build", "dataset captions",
+    for (const std::string cmd : {"", "bvh", "bvh info", "bvh roundtrip", "bvh retarget", "dataset", "dataset build", "dataset captions",
                                   "train", "train tokenizer", "train transformer", "train refiner", "generate", "eval",
                                   "eval prompts", "eval tokenizer", "bench", "bench dataset", "bench generate", "character",
                                   "character build", "character info", "export", "timeline", "timeline build",
