@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "SyntheticMotion.h"
+#include "Mannequin.h"
 #include "TestData.h"
 #include "engine/character/CharacterBuilder.h"
 #include "engine/motion/ForwardKinematics.h"
@@ -17,11 +18,6 @@ using namespace momask;
 using character::SkinnedMesh;
 
 namespace {
-
-SkinnedMesh bandaiMannequin() {
-    const test::SyntheticCharacter c = test::bandaiLikeCharacter();
-    return character::buildCharacter(c.skeleton, c.standingPose);
-}
 
 int dominantJoint(const SkinnedMesh& m, size_t v) {
     int best = 0;
@@ -47,7 +43,7 @@ std::vector<glm::mat4> poseMatrices(const motion::Motion& m, int frame) {
 }  // namespace
 
 TEST(CharacterBuilder, BandaiMannequinHasSaneSizeAndCounts) {
-    const SkinnedMesh m = bandaiMannequin();
+    const SkinnedMesh m = test::bandaiMannequin();
     EXPECT_NO_THROW(m.validate());
     EXPECT_EQ(m.jointCount(), 21);
     EXPECT_GE(m.vertexCount(), 3000);
@@ -72,7 +68,7 @@ TEST(CharacterBuilder, BandaiMannequinHasSaneSizeAndCounts) {
 }
 
 TEST(CharacterBuilder, WeightsAreNormalisedWithAtMostFourInfluencesAndEveryJointLeads) {
-    const SkinnedMesh m = bandaiMannequin();
+    const SkinnedMesh m = test::bandaiMannequin();
     std::vector<int> dominant(m.jointCount(), 0);
     for (size_t v = 0; v < m.positions.size(); ++v) {
         float sum = 0.0f;
@@ -92,7 +88,7 @@ TEST(CharacterBuilder, WeightsAreNormalisedWithAtMostFourInfluencesAndEveryJoint
 }
 
 TEST(CharacterBuilder, PartsAreClosedWithOutwardNormals) {
-    const SkinnedMesh m = bandaiMannequin();
+    const SkinnedMesh m = test::bandaiMannequin();
     // Closed and consistently wound: every directed edge once, and its reverse once.
     std::map<std::pair<uint32_t, uint32_t>, int> edges;
     for (size_t i = 0; i < m.indices.size(); i += 3)
@@ -126,7 +122,7 @@ TEST(CharacterBuilder, PartsAreClosedWithOutwardNormals) {
 }
 
 TEST(CharacterBuilder, RestPoseSkinningGivesTheBindPositions) {
-    const SkinnedMesh m = bandaiMannequin();
+    const SkinnedMesh m = test::bandaiMannequin();
     const std::vector<glm::vec3> skinned = character::skinPositions(m, character::restWorld(m));
     float worst = 0.0f;
     for (size_t v = 0; v < skinned.size(); ++v) worst = std::max(worst, glm::length(skinned[v] - m.positions[v]));
@@ -143,7 +139,7 @@ TEST(CharacterBuilder, RestPoseSkinningGivesTheBindPositions) {
 
 TEST(CharacterBuilder, WalkingKeepsTheBodyTogether) {
     const test::SyntheticCharacter c = test::bandaiLikeCharacter();
-    const SkinnedMesh m = character::buildCharacter(c.skeleton, c.standingPose);
+    const SkinnedMesh m = test::bandaiMannequin();
     const motion::Motion walk = test::walkingMotion(c, 31, 30.0f);
     const std::vector<glm::mat4> rest = character::restWorld(m);
     for (int t : {0, 10, 30}) {

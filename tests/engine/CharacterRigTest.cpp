@@ -7,6 +7,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "Mannequin.h"
 #include "engine/SyntheticMotion.h"
 #include "engine/character/BodyRoles.h"
 #include "engine/character/CharacterBuilder.h"
@@ -52,8 +53,7 @@ TEST(BodyRoles, MixamoStyleNamesAreUnderstood) {
 }
 
 TEST(BodyRoles, StructureFindsTheLimbsWhenNamesSayNothing) {
-    const test::SyntheticCharacter c = test::bandaiLikeCharacter();
-    SkinnedMesh mesh = buildCharacter(c.skeleton, c.standingPose);
+    SkinnedMesh mesh = test::bandaiMannequin();
     const BodyRoleMap byName = rolesOf(mesh).roles;
     for (size_t j = 0; j < mesh.jointNames.size(); ++j) mesh.jointNames[j] = "joint" + std::to_string(j * 7 % 23);
     const BodyRoleGuess g = rolesOf(mesh);
@@ -74,7 +74,7 @@ TEST(BodyRoles, CmuLayoutMapsByStructureSkippingTheShortHipJoint) {
 
 TEST(CharacterRig, OurOwnCharacterReproducesTheMotionExactly) {
     const test::SyntheticCharacter c = test::bandaiLikeCharacter();
-    const SkinnedMesh mesh = buildCharacter(c.skeleton, c.standingPose);
+    const SkinnedMesh mesh = test::bandaiMannequin();
     const CharacterRig rig(mesh, c.skeleton, c.standingPose,
                            mapJointsByRole(rolesOf(mesh).roles, mesh.jointCount(), skeletonRoles(c.skeleton)));
     EXPECT_NEAR(rig.scale(), 1.0f, 1e-5f);
@@ -138,7 +138,7 @@ TEST(CharacterRig, ACharacterOfAnotherLayoutUnitAndFacingFollowsTheBones) {
 
 TEST(CharacterRig, NothingMappedToTheRootIsAnError) {
     const test::SyntheticCharacter c = test::bandaiLikeCharacter();
-    const SkinnedMesh mesh = buildCharacter(c.skeleton, c.standingPose);
+    const SkinnedMesh mesh = test::bandaiMannequin();
     std::vector<int> none(mesh.jointCount(), -1);
     EXPECT_THROW(CharacterRig(mesh, c.skeleton, c.standingPose, none), Error);
     EXPECT_THROW(CharacterRig(mesh, c.skeleton, {}, std::vector<int>(mesh.jointCount(), 0)), Error);

@@ -5,6 +5,7 @@
 
 #include <cstdio>
 
+#include "Mannequin.h"
 #include "TestData.h"
 #include "engine/TimelineFixtures.h"
 #include "engine/character/BodyRoles.h"
@@ -103,8 +104,7 @@ TEST(ExportBvh, FootSkateCleanupPlantsContacts) {
 
 TEST(ExportGlb, MannequinOnOurJointsIsValid) {
     const auto dir = test::scratchDir();
-    const test::SyntheticCharacter c = test::bandaiLikeCharacter();
-    const character::SkinnedMesh mesh = character::buildCharacter(c.skeleton, c.standingPose);
+    const character::SkinnedMesh mesh = test::bandaiMannequin();
     const motion::Motion m = threeClipTrack();
     exportGlb(mesh, nullptr, m, dir / "track.glb");
     ExportOptions o;

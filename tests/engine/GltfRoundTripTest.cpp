@@ -13,6 +13,7 @@
 #include <tiny_gltf.h>
 
 #include "SyntheticMotion.h"
+#include "Mannequin.h"
 #include "TestData.h"
 #include "engine/character/CharacterBuilder.h"
 #include "engine/character/GltfReader.h"
@@ -24,11 +25,6 @@ using namespace momask;
 using character::SkinnedMesh;
 
 namespace {
-
-SkinnedMesh bandaiMannequin() {
-    const test::SyntheticCharacter c = test::bandaiLikeCharacter();
-    return character::buildCharacter(c.skeleton, c.standingPose);
-}
 
 float maxDifference(const glm::mat4& a, const glm::mat4& b) {
     float worst = 0.0f;
@@ -91,7 +87,7 @@ bool mentions(const std::string& message, const std::string& part) { return mess
 
 TEST(GltfRoundTrip, WriteThenReadGivesTheSameMesh) {
     const std::filesystem::path dir = test::scratchDir();
-    const SkinnedMesh mesh = bandaiMannequin();
+    const SkinnedMesh mesh = test::bandaiMannequin();
     character::writeGlb(mesh, dir / "mannequin.glb");
     EXPECT_FALSE(std::filesystem::exists(dir / "mannequin.glb.tmp"));
     expectSameMesh(mesh, character::readGltf(dir / "mannequin.glb"), 1e-4f);
@@ -106,7 +102,7 @@ TEST(GltfRoundTrip, WriteThenReadGivesTheSameMesh) {
 
 TEST(GltfRoundTrip, FileIsMetresWithOneSkinAndTheMeshBesideTheRoot) {
     const std::filesystem::path dir = test::scratchDir();
-    const SkinnedMesh mesh = bandaiMannequin();
+    const SkinnedMesh mesh = test::bandaiMannequin();
     character::writeGlb(mesh, dir / "mannequin.glb");
     const tinygltf::Model model = loadWithTinygltf(dir / "mannequin.glb");
     ASSERT_EQ(model.skins.size(), 1u);
@@ -133,7 +129,7 @@ TEST(GltfRoundTrip, FileIsMetresWithOneSkinAndTheMeshBesideTheRoot) {
 TEST(GltfRoundTrip, AnimationHasARotationChannelPerJointAndARootTrack) {
     const std::filesystem::path dir = test::scratchDir();
     const test::SyntheticCharacter c = test::bandaiLikeCharacter();
-    const SkinnedMesh mesh = character::buildCharacter(c.skeleton, c.standingPose);
+    const SkinnedMesh mesh = test::bandaiMannequin();
     const motion::Motion walk = test::walkingMotion(c, 45, 30.0f);
     character::writeGlb(mesh, dir / "walk.glb", walk);
     character::GlbOptions inPlace;
@@ -182,7 +178,7 @@ TEST(GltfRoundTrip, AnimationHasARotationChannelPerJointAndARootTrack) {
 
 TEST(GltfRoundTrip, AnimationOnAnotherSkeletonNamesTheJoint) {
     const std::filesystem::path dir = test::scratchDir();
-    const SkinnedMesh mesh = bandaiMannequin();
+    const SkinnedMesh mesh = test::bandaiMannequin();
     const test::SyntheticCharacter cmu = test::cmuLikeCharacter();
     const std::string message = test::errorOf([&] { character::writeGlb(mesh, dir / "bad.glb", test::walkingMotion(cmu, 10, 30.0f)); });
     EXPECT_TRUE(mentions(message, "bad.glb")) << message;
@@ -192,7 +188,7 @@ TEST(GltfRoundTrip, AnimationOnAnotherSkeletonNamesTheJoint) {
 
 TEST(GltfRoundTrip, BadFilesGiveErrorsNamingTheFile) {
     const std::filesystem::path dir = test::scratchDir();
-    const SkinnedMesh mesh = bandaiMannequin();
+    const SkinnedMesh mesh = test::bandaiMannequin();
     character::writeGlb(mesh, dir / "good.glb");
     const std::string bytes = readFileBytes(dir / "good.glb");
 

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "Mannequin.h"
 #include "TestData.h"
 #include "engine/SyntheticMotion.h"
 #include "engine/character/CharacterBuilder.h"
@@ -23,7 +24,7 @@ TEST(GltfValidator, ShippedDefaultCharacterIsValid) {
 TEST(GltfValidator, MannequinWithAWalkIsValidInMetresAndCentimetres) {
     const auto dir = test::scratchDir();
     const test::SyntheticCharacter c = test::bandaiLikeCharacter();
-    const SkinnedMesh mesh = buildCharacter(c.skeleton, c.standingPose);
+    const SkinnedMesh mesh = test::bandaiMannequin();
     writeGlb(mesh, dir / "walk.glb", test::walkingMotion(c, 45, 30.0f));
     GlbOptions cm;
     cm.metresPerUnit = 1.0f;
@@ -37,8 +38,7 @@ TEST(GltfValidator, MannequinWithAWalkIsValidInMetresAndCentimetres) {
 
 TEST(GltfValidator, ACorruptedFileFails) {
     const auto dir = test::scratchDir();
-    const test::SyntheticCharacter c = test::bandaiLikeCharacter();
-    writeGlb(buildCharacter(c.skeleton, c.standingPose), dir / "ok.glb");
+    writeGlb(test::bandaiMannequin(), dir / "ok.glb");
     std::ifstream in(dir / "ok.glb", std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     const size_t at = bytes.find("\"count\":");

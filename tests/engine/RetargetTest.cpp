@@ -6,25 +6,20 @@
 
 #include <cmath>
 
+#include "Mannequin.h"
 #include "TestData.h"
 #include "engine/SyntheticMotion.h"
-#include "engine/character/CharacterBuilder.h"
 #include "engine/motion/Bvh.h"
 #include "engine/motion/ForwardKinematics.h"
 
 namespace momask::timeline {
 namespace {
 
-character::SkinnedMesh ourCharacter() {
-    const test::SyntheticCharacter c = test::bandaiLikeCharacter();
-    return character::buildCharacter(c.skeleton, c.standingPose);
-}
-
 TEST(Retarget, ACmuWalkBecomesOursWithTheSameLegDirectionsAndOurProportions) {
     const test::SyntheticCharacter cmu = test::cmuLikeCharacter();
     const test::SyntheticCharacter ours = test::bandaiLikeCharacter();
     const motion::Motion take = test::walkingMotion(cmu, 60, 60.0f);
-    const motion::Motion out = retargetToOurSkeleton(take, ourCharacter(), 30.0f);
+    const motion::Motion out = retargetToOurSkeleton(take, test::bandaiMannequin(), 30.0f);
     ASSERT_EQ(out.jointCount(), ours.skeleton.jointCount());
     EXPECT_EQ(out.skeleton().joint(13).name, "UpperLeg_L");
     EXPECT_EQ(out.frameCount(), 30) << "60 frames at 60 fps are 30 at 30 fps";
@@ -45,7 +40,7 @@ TEST(Retarget, ACmuWalkBecomesOursWithTheSameLegDirectionsAndOurProportions) {
 TEST(Retarget, RealCmuTakesComeOutStandingOnTheFloor) {
     MOMASK_REQUIRE_MOCAP(mocap);
     const motion::Motion take = motion::readBvh(mocap / "cmu" / "131_01.bvh");   // 31 joints, zero-length bones, 120 fps
-    const motion::Motion out = retargetToOurSkeleton(take, ourCharacter(), 30.0f);
+    const motion::Motion out = retargetToOurSkeleton(take, test::bandaiMannequin(), 30.0f);
     float lowest = 1e9f, highest = -1e9f;
     for (const auto& frame : motion::jointPositions(out))
         for (const glm::vec3& p : frame) {
