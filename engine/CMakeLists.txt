@@ -1,7 +1,7 @@
 # momask_engine: everything that is not pixels. No OpenGL, GLFW or ImGui here.
 # Each room is globbed so that adding a file needs no CMake edit.
-#   momask_engine  motion/ features/ data/ eval/ util/ character/ (no libtorch: fast to build, used everywhere)
-#   momask_model   model/ train/ generate/        (libtorch; <torch/torch.h> as a precompiled header)
+#   momask_engine  motion/ features/ data/ eval/ util/ character/ timeline/ rewrite/ (no libtorch: fast to build, used everywhere)
+#   momask_model   model/ train/ generate/ benchmark/  (libtorch; <torch/torch.h> as a precompiled header)
 file(GLOB MOMASK_ENGINE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/motion/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/features/*.cpp
@@ -9,6 +9,7 @@ file(GLOB MOMASK_ENGINE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/eval/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/character/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/timeline/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/rewrite/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/util/*.cpp)
 
 # tinygltf (Debian libtinygltf-dev) for glTF I/O in character/. Used header-only: the implementation
@@ -27,7 +28,8 @@ target_compile_definitions(momask_engine PUBLIC GLM_FORCE_CTOR_INIT GLM_ENABLE_E
 file(GLOB MOMASK_MODEL_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/model/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/train/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/generate/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/generate/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/benchmark/*.cpp)
 if(MOMASK_MODEL_SOURCES)
   add_library(momask_model STATIC ${MOMASK_MODEL_SOURCES})
   target_link_libraries(momask_model PUBLIC momask_engine torch ${CMAKE_DL_LIBS} PRIVATE momask_warnings)

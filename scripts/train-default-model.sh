@@ -8,11 +8,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 work=$(realpath -m "${1:?usage: $0 WORK_DIR}")
 momask=${MOMASK:-"$root/build/app/momask"}
-mkdir -p "$work"
-if [ ! -f "$work/ds/dataset.bin" ]; then
-    [ -d "$work/mocap/bandai-namco" ] || bash "$root/../shared/data/extract.sh" "$work/mocap"
-    "$momask" dataset build --root "$work/mocap/bandai-namco" --out "$work/ds"
-fi
+source "$root/scripts/dataset-for-training.sh"
 
 model="$work/default"
 stage() {   # stage NAME STEPS MINUTES CONFIG

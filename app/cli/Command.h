@@ -12,8 +12,10 @@ void addTrainCommands(CLI::App& app);
 void addGenerateCommands(CLI::App& app);
 void addBenchCommands(CLI::App& app);
 void addEvalCommands(CLI::App& app);
+void addEvalBenchmarkCommand(CLI::App& evalGroup);   // `eval benchmark`, called by addEvalCommands
 void addCharacterCommands(CLI::App& app);
 void addExportCommands(CLI::App& app);
 void addTimelineCommands(CLI::App& app);
+void addRewriteCommands(CLI::App& app);
 
 }  // namespace momask::cli

@@ -5,6 +5,7 @@
 // momask eval tokenizer --data DATASET [--model DIR] [--split test|val|train]
 //   Reconstruction error of the model's motion tokenizer on a split, per prefix of its scales
 //   (engine/train/ReconstructionEvaluation.h).
+// momask eval benchmark ...: see EvalBenchmarkCommand.cpp.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -160,6 +161,8 @@ void addEvalCommands(CLI::App& app) {
     tok->add_option("--split", t.split, "test, val or train")->check(CLI::IsMember({"test", "val", "train"}));
     tok->add_option("--threads", t.threads, "CPU threads (default: torch's)")->check(CLI::PositiveNumber);
     tok->callback([] { runTokenizer(t); });
+
+    addEvalBenchmarkCommand(*group);
 }
 
 }  // namespace momask::cli

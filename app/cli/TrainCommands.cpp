@@ -1,4 +1,4 @@
-// momask train tokenizer|transformer|refiner --data DIR --model DIR [--steps N] [--batch B] [--minutes M]
+// momask train tokenizer|transformer|refiner|evaluator --data DIR --model DIR [--steps N] [--batch B] [--minutes M]
 //              [--resume] [--threads T] [--config JSON|FILE] [--t5 DIR]
 // Ctrl-C stops cleanly after the current step with a checkpoint (a second Ctrl-C kills).
 #include <atomic>
@@ -71,7 +71,7 @@ void run(train::Stage stage, const TrainArgs& a) {
 }
 
 void addStage(CLI::App* group, train::Stage stage, const std::string& description, const std::string& sections) {
-    static TrainArgs args[3];
+    static TrainArgs args[4];
     TrainArgs& a = args[static_cast<int>(stage)];
     CLI::App* cmd = group->add_subcommand(train::stageName(stage), description);
     cmd->add_option("--data", a.data, "dataset folder (the --out of `momask dataset build`) or a folder of takes")->required();
@@ -100,6 +100,9 @@ void addTrainCommands(CLI::App& app) {
              "{\"training\": {...}, \"transformer\": {...}, \"text_encoder\": {...}}");
     addStage(group, train::Stage::Refiner, "Train the root refiner (root velocity from the body's motion)",
              "{\"training\": {...}, \"refiner\": {...}}");
+    addStage(group, train::Stage::Evaluator,
+             "Train the motion-text evaluator of `momask eval benchmark` in its own model directory",
+             "{\"training\": {...}, \"evaluator\": {...}, \"text_tokenizer\": {\"vocab_size\": N}}");
 }
 
 }  // namespace momask::cli

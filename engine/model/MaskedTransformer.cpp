@@ -14,19 +14,6 @@ namespace {
 constexpr double kInitStd = 0.02;
 constexpr double kHeadLayerNormEps = 1e-12;
 
-// Standard sinusoidal table [rows, dim]: sin on even, cos on odd columns, base 10000.
-torch::Tensor sinusoidalTable(int64_t rows, int64_t dim) {
-    const torch::Tensor position = torch::arange(rows, torch::kFloat32).unsqueeze(1);
-    const torch::Tensor frequency =
-        torch::exp(torch::arange(0, dim, 2, torch::kFloat32) * (-std::log(10000.0) / static_cast<double>(dim)));
-    torch::Tensor table = torch::zeros({rows, dim});
-    table.index_put_({torch::indexing::Slice(), torch::indexing::Slice(0, torch::indexing::None, 2)},
-                     torch::sin(position * frequency));
-    table.index_put_({torch::indexing::Slice(), torch::indexing::Slice(1, torch::indexing::None, 2)},
-                     torch::cos(position * frequency));
-    return table;
-}
-
 std::string shapeOf(const torch::Tensor& t) {
     std::string s = "[";
     for (int64_t i = 0; i < t.dim(); ++i) s += (i ? ", " : "") + std::to_string(t.size(i));

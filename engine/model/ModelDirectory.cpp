@@ -16,6 +16,7 @@ PartInfo info(ModelPart part) {
         case ModelPart::TextEncoder: return {"text_encoder.safetensors", "momask train transformer"};
         case ModelPart::Transformer: return {"transformer.safetensors", "momask train transformer"};
         case ModelPart::Refiner: return {"refiner.safetensors", "momask train refiner"};
+        case ModelPart::Evaluator: return {"evaluator.safetensors", "momask train evaluator"};
     }
     throw Error("unknown model part");
 }

@@ -7,6 +7,7 @@
 //   tokenizer.model         sentencepiece model of the captions
 //   tokenizer.safetensors   MotionTokenizer weights + codebook
 //   text_encoder.safetensors, transformer.safetensors, refiner.safetensors (optional)
+//   evaluator.safetensors   the motion-text evaluator (its own directory: stats, tokenizer.model, this)
 //   MODEL.md                data, licence, commands, time, metrics
 // Sections are plain JSON so that this file needs no part's types; each part parses its own
 // section with its Config::fromJson. Every write is atomic (temp file + rename) and keeps the
@@ -20,7 +21,7 @@
 
 namespace momask::model {
 
-enum class ModelPart { Stats, TextTokenizer, MotionTokenizer, TextEncoder, Transformer, Refiner };
+enum class ModelPart { Stats, TextTokenizer, MotionTokenizer, TextEncoder, Transformer, Refiner, Evaluator };
 
 class ModelDirectory {
 public:

@@ -18,6 +18,9 @@ namespace momask::model {
 // and a row with only padded keys stays finite (uniform) instead of NaN.
 constexpr float kPaddedKeyBias = -1e9f;
 
+// Standard sinusoidal position table [rows, dim]: sin on even, cos on odd columns, base 10000.
+torch::Tensor sinusoidalTable(int64_t rows, int64_t dim);
+
 // padding [B, L] bool (true = pad) -> [B, 1, 1, L] float additive bias.
 torch::Tensor keyPaddingBias(const torch::Tensor& padding);
 

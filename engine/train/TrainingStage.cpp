@@ -15,6 +15,7 @@
 #include "engine/model/TensorIO.h"
 #include "engine/model/TextTokenizer.h"
 #include "engine/train/Checkpoint.h"
+#include "engine/train/EvaluatorTrainer.h"
 #include "engine/train/FeatureClips.h"
 #include "engine/train/RootRefinerTrainer.h"
 #include "engine/train/TokenizerTrainer.h"
@@ -187,6 +188,21 @@ StageReport trainAndRecord(Stage stage, const StageRequest& request, const model
     return report;
 }
 
+// Trains the sentencepiece caption tokenizer on the train captions when the model has none
+// ("text_tokenizer": {"vocab_size"}); true when it did.
+bool trainTextTokenizerIfAbsent(const StageRequest& request, const model::ModelDirectory& dir, const Prepared& p) {
+    if (dir.has(model::ModelPart::TextTokenizer)) return false;
+    const json textOverrides = request.overrides.value("text_tokenizer", json::object());
+    model::JsonFields text(textOverrides, "--config text_tokenizer");
+    const int vocabulary = text.getOr<int>("vocab_size", kDefaultTextVocabulary);
+    text.rejectUnknown();
+    std::vector<std::string> captions;
+    for (const FeatureClip& c : p.data.train.clips) captions.insert(captions.end(), c.captions.begin(), c.captions.end());
+    model::TextTokenizer::train(captions, vocabulary, dir.file(model::ModelPart::TextTokenizer));
+    note(request.console, "caption tokenizer: trained on %zu train captions (at most %d pieces)", captions.size(), vocabulary);
+    return true;
+}
+
 StageReport tokenizerStage(const StageRequest& request, const model::ModelDirectory& dir) {
     checkSections(request.overrides, {"training", "tokenizer", "text_tokenizer"}, Stage::Tokenizer);
     Prepared p = prepare(Stage::Tokenizer, request, dir, false);
@@ -196,17 +212,7 @@ StageReport tokenizerStage(const StageRequest& request, const model::ModelDirect
         model::TokenizerConfig::fromJson(merged(base, request.overrides, "tokenizer"), "--config tokenizer");
 
     std::vector<fs::path> written;
-    if (!dir.has(model::ModelPart::TextTokenizer)) {
-        const json textOverrides = request.overrides.value("text_tokenizer", json::object());
-        model::JsonFields text(textOverrides, "--config text_tokenizer");
-        const int vocabulary = text.getOr<int>("vocab_size", kDefaultTextVocabulary);
-        text.rejectUnknown();
-        std::vector<std::string> captions;
-        for (const FeatureClip& c : p.data.train.clips) captions.insert(captions.end(), c.captions.begin(), c.captions.end());
-        model::TextTokenizer::train(captions, vocabulary, dir.file(model::ModelPart::TextTokenizer));
-        note(request.console, "caption tokenizer: trained on %zu train captions (at most %d pieces)", captions.size(), vocabulary);
-        written.push_back(dir.file(model::ModelPart::TextTokenizer));
-    }
+    if (trainTextTokenizerIfAbsent(request, dir, p)) written.push_back(dir.file(model::ModelPart::TextTokenizer));
     if (p.statsComputed) written.push_back(dir.file(model::ModelPart::Stats));
 
     TokenizerTrainer trainer(config, p.data, *p.codec, p.options);
@@ -278,6 +284,28 @@ StageReport refinerStage(const StageRequest& request, const model::ModelDirector
     return report;
 }
 
+StageReport evaluatorStage(const StageRequest& request, const model::ModelDirectory& dir) {
+    checkSections(request.overrides, {"training", "evaluator", "text_tokenizer"}, Stage::Evaluator);
+    Prepared p = prepare(Stage::Evaluator, request, dir, false);
+    std::vector<fs::path> written;
+    if (trainTextTokenizerIfAbsent(request, dir, p)) written.push_back(dir.file(model::ModelPart::TextTokenizer));
+    if (p.statsComputed) written.push_back(dir.file(model::ModelPart::Stats));
+    model::EvaluatorConfig defaults;
+    defaults.motionDim = p.codec->layout().essentialDim();
+    const json base = p.checkpoint ? p.checkpoint->config : defaults.toJson();
+    const model::EvaluatorConfig config =
+        model::EvaluatorConfig::fromJson(merged(base, request.overrides, "evaluator"), "--config evaluator");
+    model::TextTokenizer tokenizer = model::TextTokenizer::load(dir.file(model::ModelPart::TextTokenizer), config.maxTextTokens);
+
+    EvaluatorTrainer trainer(config, tokenizer, p.data, p.options);
+    StageReport report = trainAndRecord(Stage::Evaluator, request, dir, p, trainer, trainer.batcher());
+    trainer.evaluator()->save(dir.path());
+    dir.setSection("evaluator", config.toJson());
+    written.push_back(dir.file(model::ModelPart::Evaluator));
+    report.written = written;
+    return report;
+}
+
 }  // namespace
 
 const char* stageName(Stage stage) {
@@ -285,6 +313,7 @@ const char* stageName(Stage stage) {
         case Stage::Tokenizer: return "tokenizer";
         case Stage::Transformer: return "transformer";
         case Stage::Refiner: return "refiner";
+        case Stage::Evaluator: return "evaluator";
     }
     return "?";
 }
@@ -307,6 +336,11 @@ TrainingOptions defaultTrainingOptions(Stage stage) {
             o.weightDecay = 1e-5;
             o.gradientClip = 0.5;
             break;
+        case Stage::Evaluator:   // spec §5.2: lr 2e-4, wd 1e-5, clip 0.5
+            o.learningRate = 2e-4;
+            o.weightDecay = 1e-5;
+            o.gradientClip = 0.5;
+            break;
     }
     return o;
 }
@@ -320,6 +354,7 @@ StageReport runStage(Stage stage, const StageRequest& given) {
         case Stage::Tokenizer: return tokenizerStage(request, dir);
         case Stage::Transformer: return transformerStage(request, dir);
         case Stage::Refiner: return refinerStage(request, dir);
+        case Stage::Evaluator: return evaluatorStage(request, dir);
     }
     throw Error("unknown training stage");
 }

@@ -12,6 +12,9 @@
 //                trains the masked transformer with our text encoder (jointly) or a frozen HF T5;
 //                writes transformer.safetensors and text_encoder.{json,safetensors}.
 //   refiner      trains the root refiner; writes refiner.safetensors.
+//   evaluator    the motion-text evaluator, in its own model directory: trains its caption
+//                tokenizer and computes stats.safetensors when absent (as the tokenizer stage);
+//                writes tokenizer.model, stats.safetensors, evaluator.safetensors.
 // Every stage records the skeleton, fps, "features" ({"layout_version", "joints", "dim"}), its
 // part's config section and a "training" entry ({"<stage>": {"options", "steps", "seconds",
 // "stopped", "best_val_loss", "val_metrics", "parameters", "data"}}) in config.json. Statistics
@@ -36,8 +39,8 @@
 
 namespace momask::train {
 
-enum class Stage { Tokenizer, Transformer, Refiner };
-const char* stageName(Stage stage);   // "tokenizer", "transformer", "refiner"
+enum class Stage { Tokenizer, Transformer, Refiner, Evaluator };
+const char* stageName(Stage stage);   // "tokenizer", "transformer", "refiner", "evaluator"
 
 // The default TrainingOptions of each stage (sized for a 2-core CPU; see the .cpp for the numbers).
 TrainingOptions defaultTrainingOptions(Stage stage);
@@ -47,7 +50,7 @@ struct StageRequest {
     std::filesystem::path model;   // the model directory (created when needed)
     // Merged onto the defaults (or, on resume, the checkpoint's settings) as a JSON merge patch:
     // {"training": {...}} plus, per stage, "tokenizer" and "text_tokenizer" | "transformer" and
-    // "text_encoder" | "refiner". Unknown keys and fields are errors naming them.
+    // "text_encoder" | "refiner" | "evaluator" and "text_tokenizer". Unknown keys and fields are errors naming them.
     nlohmann::json overrides = nlohmann::json::object();
     std::optional<int64_t> steps;        // shortcuts for training.steps, .batch_size, .minutes, .threads
     std::optional<int> batchSize;

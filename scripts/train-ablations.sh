@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Trains the two ablation models of the benchmark table (docs/RESULTS.md) beside the default model:
+#   WORK/incontext   MoMask++ with in-context fusion ([text; motion] through one encoder) on the
+#                    default model's motion tokenizer
+#   WORK/fullscale   a MoMask-style full-scale residual quantiser (scales {1, 1, 1}: every layer at
+#                    full resolution, paper Table 4 D) with its own transformer
+# Both use the default model's feature statistics and caption tokenizer, so that only the part
+# under study differs. About 70 minutes on 2 CPU cores; re-running resumes a stopped stage.
+#   scripts/train-ablations.sh WORK_DIR
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+work=$(realpath -m "${1:?usage: $0 WORK_DIR}")
+momask=${MOMASK:-"$root/build/app/momask"}
+default="$root/assets/models/default"
+source "$root/scripts/dataset-for-training.sh"
+
+# MODEL_DIR gets the default model's parts named by the remaining arguments, and the config sections
+# that go with them.
+seed_from_default() {
+    local dir=$1; shift
+    [ -f "$dir/config.json" ] && return
+    mkdir -p "$dir"
+    for f in stats.safetensors tokenizer.model refiner.safetensors "$@"; do cp "$default/$f" "$dir/"; done
+    local keep='format skeleton fps features refiner'
+    [[ " $* " == *" tokenizer.safetensors "* ]] && keep="$keep tokenizer"
+    python3 -c '
+import json, sys
+c = json.load(open(sys.argv[1])); keep = sys.argv[3].split()
+out = {k: c[k] for k in keep if k in c}
+out["training"] = {k: v for k, v in c.get("training", {}).items() if k in keep}
+json.dump(out, open(sys.argv[2], "w"), indent=2)' "$default/config.json" "$dir/config.json" "$keep"
+}
+
+stage() {   # stage MODEL_DIR NAME STEPS CONFIG
+    local resume=()
+    [ -d "$1/training/$2/latest" ] && resume=(--resume)
+    "$momask" train "$2" --data "$work/ds" --model "$1" --steps "$3" --minutes 60 --config "$4" "${resume[@]}" \
+        2>&1 | tee -a "$1/$2.log"
+}
+
+seed_from_default "$work/incontext" tokenizer.safetensors
+stage "$work/incontext" transformer 500 \
+    '{"training": {"learning_rate": 3e-4, "warmup_steps": 100, "validate_every": 250, "log_every": 25}, "transformer": {"fuse_mode": "in_context"}}'
+
+seed_from_default "$work/fullscale"
+stage "$work/fullscale" tokenizer 450 \
+    '{"training": {"warmup_steps": 100, "validate_every": 225, "log_every": 25}, "tokenizer": {"scales": [1, 1, 1]}}'
+stage "$work/fullscale" transformer 500 \
+    '{"training": {"learning_rate": 3e-4, "warmup_steps": 100, "validate_every": 250, "log_every": 25}}'
