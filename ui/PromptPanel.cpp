@@ -1,7 +1,9 @@
 #include "ui/PromptPanel.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include <imgui.h>
 
@@ -18,7 +20,7 @@ generate::GenerationRequest PromptSettings::request() const {
     return r;
 }
 
-PromptPanel::Action PromptPanel::draw(bool busy, double maxSeconds) {
+PromptPanel::Action PromptPanel::draw(bool busy, double maxSeconds, bool rewriteEnabled, bool rewriting) {
     if (!textSynced_) {
         std::snprintf(text_, sizeof text_, "%s", settings_.prompt.c_str());
         textSynced_ = true;
@@ -45,6 +47,22 @@ PromptPanel::Action PromptPanel::draw(bool busy, double maxSeconds) {
 
     const bool empty = settings_.prompt.find_first_not_of(" \t\r\n") == std::string::npos;
     Action action = Action::None;
+    if (rewriteEnabled) {
+        const ImGuiStyle& style = ImGui::GetStyle();
+        const ImVec2 size(ImGui::CalcTextSize("Cancel rewrite |").x + 2.0f * style.FramePadding.x, 0.0f);
+        if (rewriting) {
+            char label[48];
+            std::snprintf(label, sizeof label, "Cancel rewrite %c###rewrite", "|/-\\"[static_cast<int>(ImGui::GetTime() * 8.0) % 4]);
+            if (ImGui::Button(label, size)) action = Action::CancelRewrite;
+        } else {
+            ImGui::BeginDisabled(empty);
+            if (ImGui::Button("Rewrite###rewrite", size)) action = Action::Rewrite;
+            ImGui::EndDisabled();
+            if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+                ImGui::SetTooltip("Ask the language model to describe the motion in detail and propose a duration");
+        }
+        ImGui::SameLine();
+    }
     if (busy) {
         if (ImGui::Button("Cancel", ImVec2(-1, 0))) action = Action::Cancel;
     } else {
@@ -54,7 +72,58 @@ PromptPanel::Action PromptPanel::draw(bool busy, double maxSeconds) {
         const ImGuiIO& io = ImGui::GetIO();
         if (!empty && io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter))) action = Action::Generate;
     }
+    if (rewriting) ImGui::TextDisabled("rewriting the prompt...");
+    if (offer_) drawOffer(top);
     return action;
+}
+
+void PromptPanel::offerRewrite(const rewrite::PromptRewrite& rewrite) {
+    offer_ = rewrite;
+    std::snprintf(offerText_, sizeof offerText_, "%s", rewrite.description.c_str());
+}
+
+void PromptPanel::drawOffer(float maxSeconds) {
+    ImGui::Separator();
+    ImGui::TextUnformatted("Rewritten prompt (edit, then accept)");
+    const float lines = ImGui::GetTextLineHeight() * 7.0f;
+    ImGui::InputTextMultiline("##rewritten", offerText_, sizeof offerText_, ImVec2(-1, lines), ImGuiInputTextFlags_NoHorizontalScroll);
+    float seconds = static_cast<float>(offer_->seconds);
+    ImGui::SetNextItemWidth(-90);
+    if (ImGui::SliderFloat("duration", &seconds, 0.5f, maxSeconds, "%.1f s")) offer_->seconds = std::clamp(seconds, 0.5f, maxSeconds);
+    if (std::abs(offer_->proposedSeconds - offer_->seconds) > 0.05)
+        ImGui::TextDisabled("the model proposed %.1f s", offer_->proposedSeconds);
+    const bool empty = std::string(offerText_).find_first_not_of(" \t\r\n") == std::string::npos;
+    ImGui::BeginDisabled(empty);
+    if (ImGui::Button("Accept")) {
+        settings_.prompt = offerText_;
+        settings_.seconds = std::clamp(static_cast<float>(offer_->seconds), 0.5f, maxSeconds);
+        textSynced_ = false;
+        offer_.reset();
+    }
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (ImGui::Button("Discard")) offer_.reset();
+}
+
+void PromptPanel::drawRewriteSettings(rewrite::RewriteSettings& settings) {
+    if (!rewriteSynced_) {
+        std::snprintf(baseUrl_, sizeof baseUrl_, "%s", settings.baseUrl.c_str());
+        std::snprintf(model_, sizeof model_, "%s", settings.model.c_str());
+        rewriteSynced_ = true;
+    }
+    ImGui::Checkbox("Rewrite button", &settings.enabled);
+    ImGui::TextWrapped("A language model rewrites casual prompts into detailed motion descriptions, over any "
+                       "OpenAI-compatible endpoint on plain http:// (e.g. llama.cpp's llama-server).");
+    ImGui::SetNextItemWidth(-90);
+    if (ImGui::InputText("base URL", baseUrl_, sizeof baseUrl_)) settings.baseUrl = baseUrl_;
+    ImGui::SetNextItemWidth(-90);
+    if (ImGui::InputTextWithHint("model", "(the server's)", model_, sizeof model_)) settings.model = model_;
+    float timeout = static_cast<float>(settings.timeoutSeconds);
+    ImGui::SetNextItemWidth(-90);
+    if (ImGui::SliderFloat("timeout", &timeout, 1.0f, 300.0f, "%.0f s", ImGuiSliderFlags_Logarithmic))
+        settings.timeoutSeconds = std::clamp(timeout, 1.0f, 300.0f);
+    const char* key = std::getenv(rewrite::kApiKeyVariable);
+    ImGui::TextDisabled(key && *key ? "API key: from $%s (never saved)" : "API key: none ($%s is not set)", rewrite::kApiKeyVariable);
 }
 
 }  // namespace momask::ui

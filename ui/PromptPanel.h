@@ -1,8 +1,12 @@
 #pragma once
 // The prompt panel: what to generate (text, duration, seed, steps, guidance, variants) and the
-// Generate / Cancel button. It only edits settings and reports the button; StudioApp starts the job.
+// Generate / Cancel button; with prompt rewriting on, a Rewrite button and the rewrite it brought
+// back, editable, to accept (into the prompt and the duration) or discard. It only edits settings
+// and reports the buttons; StudioApp starts the jobs.
+#include <optional>
 #include <string>
 
+#include "engine/rewrite/PromptRewriter.h"
 #include "engine/generate/GenerationRequest.h"
 
 namespace momask::ui {
@@ -21,17 +25,29 @@ struct PromptSettings {
 
 class PromptPanel {
 public:
-    enum class Action { None, Generate, Cancel };
+    enum class Action { None, Generate, Cancel, Rewrite, CancelRewrite };
 
     PromptSettings& settings() { return settings_; }
     // Draws into the current ImGui window. busy: a generation is loading or running (the button
-    // reads Cancel); maxSeconds: the model's longest clip (0 while unknown).
-    Action draw(bool busy, double maxSeconds);
+    // reads Cancel); maxSeconds: the model's longest clip (0 while unknown); rewriteEnabled: show
+    // the Rewrite button; rewriting: a rewrite is on its way (a spinner and its Cancel instead).
+    Action draw(bool busy, double maxSeconds, bool rewriteEnabled, bool rewriting);
+    // Shows `rewrite` under the buttons until it is accepted or discarded (replacing any shown one).
+    void offerRewrite(const rewrite::PromptRewrite& rewrite);
+    bool hasOffer() const { return offer_.has_value(); }
+    // The prompt rewriting settings (on/off, endpoint, model, timeout) into the current window.
+    void drawRewriteSettings(rewrite::RewriteSettings& settings);
 
 private:
+    void drawOffer(float maxSeconds);
+
     PromptSettings settings_;
     char text_[2048] = {};
     bool textSynced_ = false;   // text_ holds settings_.prompt
+    std::optional<rewrite::PromptRewrite> offer_;   // the rewrite shown; description edited in offerText_
+    char offerText_[2048] = {};
+    char baseUrl_[512] = {}, model_[256] = {};   // the settings' text fields while edited
+    bool rewriteSynced_ = false;                  // baseUrl_ and model_ hold the settings'
 };
 
 }  // namespace momask::ui

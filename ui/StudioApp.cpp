@@ -115,6 +115,28 @@ bool StudioApp::startGeneration() {
     return true;
 }
 
+bool StudioApp::startRewrite() {
+    rewrite::DurationLimits limits;
+    if (job_.maxSeconds() > 0) limits.maxSeconds = job_.maxSeconds();
+    if (!rewriteJob_.start(rewrite::PromptRewriter(settings_.rewrite, limits), promptPanel_.settings().prompt)) {
+        notifications_.push(Notifications::Kind::Error, "A rewrite is already on its way");
+        return false;
+    }
+    seenRewrite_ = rewriteJob_.state();
+    return true;
+}
+
+void StudioApp::pollRewrite() {
+    const rewrite::RewriteState state = rewriteJob_.state();
+    if (state == seenRewrite_) return;
+    seenRewrite_ = state;
+    if (state == rewrite::RewriteState::Finished) {
+        if (std::optional<rewrite::PromptRewrite> r = rewriteJob_.takeResult()) promptPanel_.offerRewrite(*r);
+    } else if (state == rewrite::RewriteState::Failed) {
+        notifications_.push(Notifications::Kind::Error, "Prompt rewriting failed: " + rewriteJob_.error());
+    }
+}
+
 bool StudioApp::openProject(const std::string& path) {
     std::optional<timeline::CharacterBinding> character;
     if (!timeline_.open(path, character)) return false;
@@ -239,9 +261,12 @@ void StudioApp::drawMenu() {
 
 void StudioApp::drawGenerationSection() {
     const bool busy = job_.busy();
-    const PromptPanel::Action action = promptPanel_.draw(busy, job_.maxSeconds());
+    const PromptPanel::Action action = promptPanel_.draw(busy, job_.maxSeconds(), settings_.rewrite.enabled,
+                                                         rewriteJob_.state() == rewrite::RewriteState::Running);
     if (action == PromptPanel::Action::Generate) startGeneration();
     if (action == PromptPanel::Action::Cancel) job_.cancel();
+    if (action == PromptPanel::Action::Rewrite) startRewrite();
+    if (action == PromptPanel::Action::CancelRewrite) rewriteJob_.cancel();
     const generate::JobState state = job_.state();
     if (state != generate::JobState::Idle) ImGui::TextDisabled("%s", generate::jobStateName(state));
     if (ImGui::CollapsingHeader("Decoding progress", ImGuiTreeNodeFlags_DefaultOpen)) progressPanel_.draw(variant_);
@@ -268,6 +293,7 @@ void StudioApp::drawLeftPanel() {
     readPanelSize(&PanelSizes::left, false);
     drawGenerationSection();
     drawVariants();
+    if (ImGui::CollapsingHeader("Prompt rewriting")) promptPanel_.drawRewriteSettings(settings_.rewrite);
     if (ImGui::CollapsingHeader("Open BVH", ImGuiTreeNodeFlags_DefaultOpen)) {
         ImGui::TextWrapped("A BVH file path (or drop a file on the window)");
         ImGui::SetNextItemWidth(-1);
@@ -379,6 +405,7 @@ void StudioApp::drawViewport() {
 
 void StudioApp::frame(float dt, double now) {
     pollGeneration();
+    pollRewrite();
     if (showingTimeline_ && shownRevision_ != timeline_.revision()) showTimelineTrack();
     timeline_.autosaveIfDue(now);
     playback_.advance(dt);

@@ -1,12 +1,14 @@
 #pragma once
 // The MoMask Studio window contents: panels laid out like a DCC tool (viewport centre, prompt and
 // decoding progress left, properties right, playback bottom). Owns no long work: generation runs
-// on a GenerationJob's worker thread, and every frame only reads its state and progress.
+// on a GenerationJob's worker thread, prompt rewriting on a RewriteJob's, and every frame only
+// reads their state and progress.
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "engine/rewrite/RewriteJob.h"
 #include "engine/generate/GenerationJob.h"
 #include "ui/DecodingProgressPanel.h"
 #include "ui/MotionTrack.h"
@@ -35,6 +37,9 @@ public:
     // What the Generate button does: starts the prompt panel's request on the worker. False (with a
     // notification) while a generation runs. The result arrives in a later frame().
     bool startGeneration();
+    // What the Rewrite button does: sends the prompt to the rewriting endpoint on a worker; the
+    // rewrite (or a notification saying what failed) arrives in a later frame().
+    bool startRewrite();
     // Opens a .momask project into the timeline and shows it; errors become notifications.
     bool openProject(const std::string& path);
     // Saves the timeline and the character binding (file, units, joint mapping) to `file`.
@@ -65,6 +70,7 @@ private:
     void drawGenerationSection();
     void drawVariants();
     void pollGeneration();
+    void pollRewrite();
     void showMotion(motion::Motion motion, std::string name);
     void readPanelSize(float PanelSizes::*member, bool height);
     void drawTimeline();
@@ -84,6 +90,8 @@ private:
     PromptPanel promptPanel_;
     DecodingProgressPanel progressPanel_;
     generate::JobState seenState_ = generate::JobState::Idle;
+    rewrite::RewriteJob rewriteJob_;
+    rewrite::RewriteState seenRewrite_ = rewrite::RewriteState::Idle;
     std::vector<generate::GeneratedMotion> variants_;   // of the last generation
     int variant_ = 0;                                   // shown variant
     std::optional<timeline::GenerationSettings> shownSettings_;   // how the shown motion was generated

@@ -49,11 +49,18 @@ StudioSettings StudioSettings::load(const std::filesystem::path& file, std::stri
             read(g, "guidance", s.prompt.guidance);
             read(g, "variants", s.prompt.variants);
         }
+        if (const auto r = j.value("rewrite", nlohmann::json::object()); r.is_object()) {
+            read(r, "enabled", s.rewrite.enabled);
+            read(r, "base_url", s.rewrite.baseUrl);
+            read(r, "model", s.rewrite.model);
+            read(r, "timeout_seconds", s.rewrite.timeoutSeconds);
+        }
     } catch (const std::exception& e) {
         warning = file.string() + ": settings ignored (" + e.what() + ")";
         return StudioSettings{};
     }
     s.panels.clamp();
+    s.rewrite.timeoutSeconds = std::clamp(s.rewrite.timeoutSeconds, 1.0, 300.0);
     return s;
 }
 
@@ -65,7 +72,10 @@ void StudioSettings::save(const std::filesystem::path& file) const {
           {"centre_figure", view.centreFigure}, {"trail", view.trail}, {"contacts", view.contacts}, {"follow", view.follow}}},
         {"generate",
          {{"seconds", prompt.seconds}, {"seed", prompt.seed}, {"steps", prompt.steps}, {"guidance", prompt.guidance},
-          {"variants", prompt.variants}}}};
+          {"variants", prompt.variants}}},
+        {"rewrite",
+         {{"enabled", rewrite.enabled}, {"base_url", rewrite.baseUrl}, {"model", rewrite.model},
+          {"timeout_seconds", rewrite.timeoutSeconds}}}};
     writeFileAtomically(file, j.dump(2) + "\n");
 }
 

@@ -1,12 +1,14 @@
 #pragma once
 // What the app remembers between runs: panel sizes, view options and the prompt panel's knobs
-// (not the prompt text). A JSON file in the settings folder ($XDG_CONFIG_HOME/momask-studio or
+// (not the prompt text) and where prompt rewriting asks (never its API key, which comes only from
+// the environment: rewrite::kApiKeyVariable). A JSON file in the settings folder ($XDG_CONFIG_HOME/momask-studio or
 // ~/.config/momask-studio), written atomically; a missing or unreadable file gives the defaults
 // (an unreadable one is reported, not fatal), unknown fields are ignored so older and newer
 // versions can share it.
 #include <filesystem>
 #include <string>
 
+#include "engine/rewrite/PromptRewriter.h"
 #include "ui/PromptPanel.h"
 #include "ui/ViewportPanel.h"
 
@@ -21,6 +23,7 @@ struct StudioSettings {
     PanelSizes panels;
     ViewOptions view;
     PromptSettings prompt;
+    rewrite::RewriteSettings rewrite;   // timeoutSeconds clamped to 1..300 on load
 
     // Defaults when `file` is absent; `warning` gets the reason when it exists but cannot be used.
     static StudioSettings load(const std::filesystem::path& file, std::string& warning);

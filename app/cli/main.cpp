@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
     momask::cli::addCharacterCommands(app);
     momask::cli::addExportCommands(app);
     momask::cli::addTimelineCommands(app);
+    momask::cli::addRewriteCommands(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

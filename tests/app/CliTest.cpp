@@ -44,7 +44,7 @@ TEST(Cli, HelpOnEveryCommand) {
                                   "train", "train tokenizer", "train transformer", "train refiner", "generate", "eval",
                                   "eval prompts", "eval tokenizer", "bench", "bench dataset", "bench generate", "character",
                                   "character build", "character info", "export", "timeline", "timeline build",
-                                  "timeline report", "inpaint"}) {
+                                  "timeline report", "inpaint", "rewrite"}) {
         const CliRun r = runMomask(cmd + " --help");
         EXPECT_EQ(r.exitCode, 0) << cmd;
         EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd << ": " << r.out;
@@ -58,6 +58,14 @@ TEST(Cli, BrokenBvhIsOneClearLine) {
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_EQ(lines(r.out), 1) << r.out;
     EXPECT_NE(r.out.find("bad.bvh:"), std::string::npos) << r.out;
+}
+
+TEST(Cli, RewriteAgainstNoServerIsOneLineNamingTheUrl) {
+    const CliRun r = runMomask("rewrite 'guy waves' --base-url http://127.0.0.1:9/v1 --timeout 2");
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_EQ(lines(r.out), 1) << r.out;
+    EXPECT_NE(r.out.find("http://127.0.0.1:9/v1/chat/completions"), std::string::npos) << r.out;
+    EXPECT_NE(runMomask("rewrite x --base-url https://api.example.com/v1").out.find("https is not supported"), std::string::npos);
 }
 
 TEST(Cli, MissingFileAndUnknownCommandFail) {

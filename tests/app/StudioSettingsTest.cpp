@@ -3,9 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 
 #include "TestData.h"
+#include "engine/util/AtomicFile.h"
 
 namespace momask::ui {
 namespace {
@@ -30,6 +32,34 @@ TEST(StudioSettings, SavedSettingsComeBack) {
     EXPECT_TRUE(back.view.character);
     EXPECT_FLOAT_EQ(back.prompt.seconds, 7.5f);
     EXPECT_EQ(back.prompt.variants, 3);
+}
+
+TEST(StudioSettings, RewritingSettingsComeBackAndTheApiKeyIsNeverWritten) {
+    const auto file = test::scratchDir() / "settings.json";
+    const char* old = std::getenv(rewrite::kApiKeyVariable);
+    const std::string saved = old ? old : "";
+    ::setenv(rewrite::kApiKeyVariable, "sk-never-on-disk-42", 1);
+    StudioSettings s;
+    EXPECT_FALSE(s.rewrite.enabled);   // off by default
+    s.rewrite.enabled = true;
+    s.rewrite.baseUrl = "http://192.168.1.5:11434/v1";
+    s.rewrite.model = "qwen2.5:7b";
+    s.rewrite.timeoutSeconds = 12.0;
+    s.save(file);
+    if (old) ::setenv(rewrite::kApiKeyVariable, saved.c_str(), 1);
+    else ::unsetenv(rewrite::kApiKeyVariable);
+
+    EXPECT_EQ(readFileBytes(file).find("sk-never-on-disk-42"), std::string::npos);
+    std::string warning;
+    const StudioSettings back = StudioSettings::load(file, warning);
+    EXPECT_TRUE(warning.empty()) << warning;
+    EXPECT_TRUE(back.rewrite.enabled);
+    EXPECT_EQ(back.rewrite.baseUrl, "http://192.168.1.5:11434/v1");
+    EXPECT_EQ(back.rewrite.model, "qwen2.5:7b");
+    EXPECT_DOUBLE_EQ(back.rewrite.timeoutSeconds, 12.0);
+
+    std::ofstream(file) << R"({"rewrite": {"timeout_seconds": 0}})";
+    EXPECT_DOUBLE_EQ(StudioSettings::load(file, warning).rewrite.timeoutSeconds, 1.0);
 }
 
 TEST(StudioSettings, MissingFileGivesDefaultsSilently) {
