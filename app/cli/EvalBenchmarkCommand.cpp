@@ -78,12 +78,14 @@ std::string markdown(const benchmark::BenchmarkReport& r, const std::map<std::st
            << cell(row.metrics, "diversity", 3) << " | " << cell(row.metrics, "multimodality", 3) << " | " << (real ? ratios : "– | –") << " | "
            << mp << " |\n";
     }
+    char minutes[32];
+    std::snprintf(minutes, sizeof minutes, "%.1f", r.seconds / 60.0);
     md << "\nSanity: real crops against captions shuffled inside each pool give R@1 "
        << cell(r.sanity, "shuffled_top1", 3) << ", R@3 " << cell(r.sanity, "shuffled_top3", 3)
        << " (chance " << 1.0 / r.pool << " and " << 3.0 / r.pool << "); FID between two independent draws of real crops "
        << cell(r.sanity, "real_vs_real_fid", 3) << ".\n\n"
-       << r.options.repeats << " repeats of " << r.samplesPerRepeat << " samples (" << r.testClips << " usable test clips, pool "
-       << r.pool << "), " << r.seconds / 60.0 << " min in all.\n";
+       << r.options.repeats << (r.options.repeats == 1 ? " repeat" : " repeats") << " of " << r.samplesPerRepeat
+       << " samples (" << r.testClips << " usable test clips, pool " << r.pool << "), " << minutes << " min in all.\n";
     return md.str();
 }
 

@@ -1,5 +1,6 @@
 #include "engine/benchmark/EmbeddingMetrics.h"
 
+#include <algorithm>
 #include <string>
 
 #include "engine/util/Error.h"
@@ -62,7 +63,8 @@ double frechetDistance(const torch::Tensor& a, const torch::Tensor& b) {
     const torch::Tensor rootA = torch::mm(vectorsA * valuesA.clamp_min(0).sqrt().unsqueeze(0), vectorsA.t());
     const torch::Tensor middle = torch::mm(torch::mm(rootA, covB), rootA);
     const torch::Tensor traceRoot = torch::linalg::eigvalsh(0.5 * (middle + middle.t()), "L").clamp_min(0).sqrt().sum();
-    return ((meanA - meanB).pow(2).sum() + covA.trace() + covB.trace() - 2.0 * traceRoot).item<double>();
+    const double distance = ((meanA - meanB).pow(2).sum() + covA.trace() + covB.trace() - 2.0 * traceRoot).item<double>();
+    return std::max(0.0, distance);   // >= 0 in exact arithmetic; round-off can dip below
 }
 
 double diversity(const torch::Tensor& embeddings, int pairs, uint64_t seed) {

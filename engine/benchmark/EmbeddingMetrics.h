@@ -28,7 +28,8 @@ RetrievalScores retrievalScores(const torch::Tensor& text, const torch::Tensor& 
 
 // Fréchet distance between N(mean_a, cov_a) and N(mean_b, cov_b) fitted to the rows of a [N, d]
 // and b [M, d] (unbiased covariances): |mu_a - mu_b|^2 + tr(C_a + C_b - 2 (C_a C_b)^(1/2)), in
-// float64, the matrix square root's trace from the eigenvalues of C_a^(1/2) C_b C_a^(1/2).
+// float64, the matrix square root's trace from the eigenvalues of C_a^(1/2) C_b C_a^(1/2);
+// clamped at 0 against round-off.
 // Throws momask::Error when a set has fewer than 2 rows or the widths differ.
 double frechetDistance(const torch::Tensor& a, const torch::Tensor& b);
 
