@@ -4,6 +4,7 @@
 
 #include "GeneratorTestModel.h"
 #include "TestData.h"
+#include "TinyEvaluator.h"
 #include "TextTestCorpus.h"
 #include "TrainerTestData.h"
 #include "engine/benchmark/GeneratedSource.h"
@@ -15,19 +16,6 @@
 namespace momask::benchmark {
 namespace {
 
-model::EvaluatorConfig tinyEvaluator() {
-    model::EvaluatorConfig c;
-    c.maxFrames = 64;
-    c.textVocab = 120;
-    c.maxTextTokens = 24;
-    c.dim = 32;
-    c.layers = 1;
-    c.heads = 2;
-    c.feedForward = 64;
-    c.dropout = 0.0;
-    return c;
-}
-
 struct Fixture {
     test::TrainerData t = test::trainerData();
     EvaluatorSpace space;
@@ -35,7 +23,7 @@ struct Fixture {
     Fixture()
         : space([] {
               torch::manual_seed(11);
-              return model::MotionTextEvaluator(tinyEvaluator(),
+              return model::MotionTextEvaluator(test::tinyEvaluator(),
                                                 model::TextTokenizer::load(test::trainTestTokenizer(test::scratchDir()), 24));
           }(),
                 t.data.stats, *t.codec) {}

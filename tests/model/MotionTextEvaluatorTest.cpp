@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "TestData.h"
+#include "TinyEvaluator.h"
 #include "TextTestCorpus.h"
 #include "TrainerTestData.h"
 #include "engine/benchmark/EmbeddingMetrics.h"
@@ -16,27 +17,12 @@
 namespace momask::model {
 namespace {
 
-EvaluatorConfig tinyEvaluator() {
-    EvaluatorConfig c;
-    c.motionDim = 130;
-    c.patchFrames = 4;
-    c.maxFrames = 64;
-    c.textVocab = 120;
-    c.maxTextTokens = 24;
-    c.dim = 32;
-    c.layers = 1;
-    c.heads = 2;
-    c.feedForward = 64;
-    c.dropout = 0.0;
-    return c;
-}
-
 TextTokenizer testTokenizer(const std::filesystem::path& dir) {
-    return TextTokenizer::load(test::trainTestTokenizer(dir), tinyEvaluator().maxTextTokens);
+    return TextTokenizer::load(test::trainTestTokenizer(dir), test::tinyEvaluator().maxTextTokens);
 }
 
 TEST(EvaluatorConfig, RoundTripsAndRejectsUnknownFields) {
-    const EvaluatorConfig c = tinyEvaluator();
+    const EvaluatorConfig c = test::tinyEvaluator();
     EXPECT_EQ(EvaluatorConfig::fromJson(c.toJson(), "test").toJson(), c.toJson());
     nlohmann::json extra = c.toJson();
     extra["widht"] = 3;
@@ -62,7 +48,7 @@ TEST(GaussianKl, MatchesTheClosedForm) {
 
 TEST(MotionTextEvaluator, IgnoresFramesPastTheLength) {
     torch::manual_seed(1);
-    MotionTextEvaluator evaluator(tinyEvaluator(), testTokenizer(test::scratchDir()));
+    MotionTextEvaluator evaluator(test::tinyEvaluator(), testTokenizer(test::scratchDir()));
     evaluator->eval();
     torch::NoGradGuard noGrad;
     const torch::Tensor motion = torch::randn({2, 64, 260});
@@ -82,14 +68,14 @@ TEST(MotionTextEvaluator, IgnoresFramesPastTheLength) {
 TEST(MotionTextEvaluator, SavesAndLoadsTheSameEmbeddings) {
     const std::filesystem::path dir = test::scratchDir();
     torch::manual_seed(2);
-    MotionTextEvaluator evaluator(tinyEvaluator(), testTokenizer(dir));
+    MotionTextEvaluator evaluator(test::tinyEvaluator(), testTokenizer(dir));
     evaluator->eval();
     evaluator->save(dir);
     MotionTextEvaluator loaded(MotionTextEvaluatorImpl::load(dir));
     torch::NoGradGuard noGrad;
     const std::vector<std::string> captions = {"a person walks forward slowly.", "someone waves."};
     EXPECT_TRUE(torch::equal(evaluator->encodeText(captions).mean, loaded->encodeText(captions).mean));
-    EXPECT_EQ(loaded->config().toJson(), tinyEvaluator().toJson());
+    EXPECT_EQ(loaded->config().toJson(), test::tinyEvaluator().toJson());
 }
 
 TEST(MotionTextEvaluator, LoadNamesTheMissingFile) {
@@ -108,7 +94,7 @@ TEST(EvaluatorTrainer, LearnsToMatchCaptionsAndMotions) {
     train::TrainingOptions options = test::overfitOptions(120, 20);
     options.minFrames = 64;   // the four 64-frame clips
     torch::manual_seed(3);
-    train::EvaluatorTrainer trainer(tinyEvaluator(), testTokenizer(test::scratchDir()), t.data, options);
+    train::EvaluatorTrainer trainer(test::tinyEvaluator(), testTokenizer(test::scratchDir()), t.data, options);
     std::vector<train::TrainingProgress> snapshots;
     train::TrainingLoop(options, test::quietLoop(test::scratchDir(), [&](const train::TrainingProgress& p) {
                             snapshots.push_back(p);
