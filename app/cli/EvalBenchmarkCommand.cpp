@@ -1,9 +1,11 @@
-// momask eval benchmark --data DATASET --evaluator DIR [--model NAME=DIR ...] [--repeats R] [--pool P]
+// momask eval benchmark --data DATASET --evaluator DIR [--model NAME=DIR ...] [--tokenizer NAME=DIR ...]
+//                       [--repeats R] [--pool P]
 //                       [--steps L] [--cfg S] [--seed N] [--mm-texts T] [--mm-generations G]
 //                       [--threads T] [--json OUT.json] [--report OUT.md]
 //   The paper's text-to-motion table (engine/benchmark/Benchmark.h) on the dataset's test split:
 //   real motions, one generated row per --model, the nearest-neighbour retrieval baseline and one
-//   tokenizer reconstruction row per --model (with its MPJPE on the whole test clips).
+//   tokenizer reconstruction row per --model and per --tokenizer (a model directory with only a
+//   trained motion tokenizer), each with its MPJPE on the whole test clips.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -32,7 +34,8 @@ namespace fs = std::filesystem;
 
 struct BenchmarkArgs {
     std::string data, evaluator, json, report;
-    std::vector<std::string> models;   // NAME=DIR
+    std::vector<std::string> models;       // NAME=DIR
+    std::vector<std::string> tokenizers;   // NAME=DIR
     int threads = 2;
     generate::DecodeOptions decoding;
     benchmark::BenchmarkOptions options;
@@ -43,11 +46,12 @@ struct NamedModel {
     std::shared_ptr<model::MotionModel> model;
 };
 
-NamedModel parseModel(const std::string& spec) {
+// NAME=DIR -> {NAME, DIR}; `option` names the flag in the error.
+std::pair<std::string, fs::path> nameAndDirectory(const std::string& spec, const std::string& option) {
     const size_t eq = spec.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size())
-        throw Error("--model: expected NAME=DIR, got '" + spec + "'");
-    return {spec.substr(0, eq), std::make_shared<model::MotionModel>(model::MotionModel::load(spec.substr(eq + 1)))};
+        throw Error(option + ": expected NAME=DIR, got '" + spec + "'");
+    return {spec.substr(0, eq), spec.substr(eq + 1)};
 }
 
 std::string cell(const std::map<std::string, benchmark::MeanInterval>& metrics, const std::string& key, int digits) {
@@ -95,7 +99,16 @@ void run(const BenchmarkArgs& a) {
     if (!fs::is_regular_file(cache)) throw Error(cache.string() + ": missing (give the --out folder of `momask dataset build`)");
     benchmark::EvaluatorSpace space = benchmark::EvaluatorSpace::load(a.evaluator);
     std::vector<NamedModel> models;
-    for (const std::string& spec : a.models) models.push_back(parseModel(spec));
+    for (const std::string& spec : a.models) {
+        const auto [name, dir] = nameAndDirectory(spec, "--model");
+        models.push_back({name, std::make_shared<model::MotionModel>(model::MotionModel::load(dir))});
+    }
+    std::vector<std::pair<std::string, model::ModelDirectory>> tokenizers;
+    for (const NamedModel& m : models) tokenizers.emplace_back(m.name + " tokenizer reconstruction", m.model->directory());
+    for (const std::string& spec : a.tokenizers) {
+        const auto [name, dir] = nameAndDirectory(spec, "--tokenizer");
+        tokenizers.emplace_back(name + " tokenizer reconstruction", model::ModelDirectory(dir));
+    }
 
     const data::Dataset dataset = data::readDatasetCache(cache);
     const train::FeatureClips test = train::prepareSplit(dataset, data::Split::Test, space.codec(), space.stats(), a.threads);
@@ -107,12 +120,13 @@ void run(const BenchmarkArgs& a) {
         sources.push_back(std::make_unique<benchmark::GeneratedSource>(m.name, m.model, a.decoding, space));
     sources.push_back(std::make_unique<benchmark::RetrievalSource>(space, trainClips));
     std::map<std::string, double> mpjpe;
-    for (const NamedModel& m : models) {
-        const std::string name = m.name + " tokenizer reconstruction";
-        sources.push_back(std::make_unique<benchmark::ReconstructionSource>(name, m.model, space));
-        const train::FeatureClips own = train::prepareSplit(dataset, data::Split::Test, m.model->codec(), m.model->stats(), a.threads);
-        const train::ReconstructionReport r = train::evaluateReconstruction(m.model->tokenizer(), own, m.model->stats(), m.model->codec());
-        mpjpe[name] = r.prefixes.back().mpjpeCm;
+    for (const auto& [name, dir] : tokenizers) {
+        model::MotionTokenizer tokenizer = model::loadMotionTokenizer(dir);
+        const features::FeatureStats stats = features::FeatureStats::load(dir.file(model::ModelPart::Stats));
+        const features::FeatureCodec codec(dir.skeleton());
+        const train::FeatureClips own = train::prepareSplit(dataset, data::Split::Test, codec, stats, a.threads);
+        mpjpe[name] = train::evaluateReconstruction(tokenizer, own, stats, codec).prefixes.back().mpjpeCm;
+        sources.push_back(std::make_unique<benchmark::ReconstructionSource>(name, tokenizer, stats, space));
     }
     std::vector<benchmark::MotionSource*> rows;
     for (const auto& s : sources) rows.push_back(s.get());
@@ -144,6 +158,7 @@ void addEvalBenchmarkCommand(CLI::App& evalGroup) {
     cmd->add_option("--data", a.data, "dataset folder (the --out of `momask dataset build`)")->required()->check(CLI::ExistingDirectory);
     cmd->add_option("--evaluator", a.evaluator, "evaluator model directory (`momask train evaluator`)")->required()->check(CLI::ExistingDirectory);
     cmd->add_option("--model", a.models, "NAME=DIR: a model to generate with (a generated and a tokenizer row each); repeatable");
+    cmd->add_option("--tokenizer", a.tokenizers, "NAME=DIR: a model directory with a trained motion tokenizer (a tokenizer row); repeatable");
     cmd->add_option("--repeats", a.options.repeats, "repeats of the whole pass (spec 20)")->check(CLI::Range(1, 100));
     cmd->add_option("--pool", a.options.pool, "R-precision pool (spec 100)")->check(CLI::Range(2, 10000));
     cmd->add_option("--steps", a.decoding.steps, "decoding steps L")->check(CLI::Range(1, 1000));

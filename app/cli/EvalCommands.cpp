@@ -116,9 +116,7 @@ void runTokenizer(const EvalTokenizerArgs& a) {
     const model::ModelDirectory dir(modelDir);
     const features::FeatureCodec codec(dir.skeleton());
     const features::FeatureStats stats = features::FeatureStats::load(dir.file(model::ModelPart::Stats));
-    model::MotionTokenizer tokenizer(
-        model::TokenizerConfig::fromJson(dir.section("tokenizer"), dir.configFile().string() + ": tokenizer"));
-    tokenizer->load(dir.file(model::ModelPart::MotionTokenizer));
+    model::MotionTokenizer tokenizer = model::loadMotionTokenizer(dir);
 
     const fs::path cache = fs::path(a.data) / "dataset.bin";
     if (!fs::is_regular_file(cache)) throw Error(cache.string() + ": missing (give the --out folder of `momask dataset build`)");

@@ -66,8 +66,7 @@ MotionModel MotionModel::load(const fs::path& path, InferenceDevice device) {
     m.stats_ = features::FeatureStats::load(dir.file(ModelPart::Stats));
     requireEqual(dir, "the statistics' feature dim", m.stats_.layout().dim(), layout.dim(), "the skeleton's");
 
-    m.tokenizer_ = MotionTokenizer(TokenizerConfig::fromJson(dir.section("tokenizer"), config + ": tokenizer"));
-    m.tokenizer_->load(dir.file(ModelPart::MotionTokenizer));
+    m.tokenizer_ = loadMotionTokenizer(dir);
     requireEqual(dir, "tokenizer.featureDim", m.tokenizer_->config().featureDim, layout.dim(), "the skeleton's feature dim");
 
     const TransformerConfig transformerConfig = transformerConfigFromJson(dir.section("transformer"), config + ": transformer");

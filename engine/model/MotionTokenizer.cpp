@@ -140,4 +140,12 @@ std::vector<torch::Tensor> splitTokens(const torch::Tensor& flat, const TokenLay
     return tokens;
 }
 
+MotionTokenizer loadMotionTokenizer(const ModelDirectory& dir) {
+    dir.require(ModelPart::MotionTokenizer);
+    MotionTokenizer tokenizer(TokenizerConfig::fromJson(dir.section("tokenizer"), dir.configFile().string() + ": tokenizer"));
+    tokenizer->load(dir.file(ModelPart::MotionTokenizer));
+    tokenizer->eval();
+    return tokenizer;
+}
+
 }  // namespace momask::model

@@ -16,6 +16,7 @@
 
 #include "engine/model/MotionTokenizerDecoder.h"
 #include "engine/model/MotionTokenizerEncoder.h"
+#include "engine/model/ModelDirectory.h"
 #include "engine/model/MultiScaleQuantizer.h"
 #include "engine/model/TokenLayout.h"
 #include "engine/model/TokenizerConfig.h"
@@ -62,6 +63,10 @@ private:
     MultiScaleQuantizer quantizer_{nullptr};
 };
 TORCH_MODULE(MotionTokenizer);
+
+// The trained motion tokenizer of a model directory (config.json section "tokenizer" and
+// tokenizer.safetensors), in eval mode on the CPU. Errors name the file, section or tensor.
+MotionTokenizer loadMotionTokenizer(const ModelDirectory& dir);
 
 // Per-scale tokens [B, N / s_i] (N <= layout.maxLatent) -> [B, layout.totalSlots()] in the layout's
 // slot order, each scale padded with -1 to layout.slots(i).

@@ -84,7 +84,7 @@ TEST(Benchmark, GeneratedAndReconstructedRowsKeepTheCropLengths) {
     generate::DecodeOptions decoding;
     decoding.steps = 2;
     GeneratedSource generated("tiny", model, decoding, f.space);
-    ReconstructionSource reconstructed("tiny tokenizer", model, f.space);
+    ReconstructionSource reconstructed("tiny tokenizer", model->tokenizer(), model->stats(), f.space);
     const std::vector<std::string> captions = {"a person walks.", "someone waves."};
     const MotionSet variations = generated.variationsFor(captions, {32, 48}, 3, 5);
     EXPECT_EQ(variations.lengths.size(0), 6);
