@@ -9,6 +9,7 @@ namespace momask::cli {
 void addBvhCommands(CLI::App& app);
 void addDatasetCommands(CLI::App& app);
 void addTrainCommands(CLI::App& app);
+void addFineTuneCommand(CLI::App& app);   // `finetune`, in TrainCommands.cpp
 void addGenerateCommands(CLI::App& app);
 void addBenchCommands(CLI::App& app);
 void addEvalCommands(CLI::App& app);

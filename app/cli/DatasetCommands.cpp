@@ -1,4 +1,5 @@
 // momask dataset build --root DIR --out DIR | momask dataset captions CLIP --data DIR
+// momask dataset import SRC --out DIR [--descriptions TSV] [--content LABEL]
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -6,7 +7,10 @@
 #include "app/cli/Command.h"
 #include "app/cli/ProgressBar.h"
 #include "engine/data/DatasetBuilder.h"
+#include "engine/character/GltfReader.h"
 #include "engine/data/DatasetCache.h"
+#include "engine/timeline/TakeImport.h"
+#include "engine/util/AssetPaths.h"
 #include "engine/util/Error.h"
 
 namespace momask::cli {
@@ -69,6 +73,18 @@ void printCaptions(const std::string& clipId, const std::string& dataDir) {
     throw Error(file.string() + ": no clip with id '" + clipId + "' (ids are the take's path below the dataset root without .bvh, e.g. dataset-2/data/dataset-2_walk_elderly_001, plus #FIRST#END for a segment and #mirror for a mirrored copy)");
 }
 
+void importTakes(const timeline::TakeImportOptions& options) {
+    const timeline::TakeImportReport report =
+        timeline::importTakes(options, character::readGltf(findAsset("characters/default.glb")));
+    for (const timeline::ImportedTake& t : report.takes)
+        std::printf("%-40s %s, %d frames at %.3g fps, %s\n", t.path.c_str(), t.retargeted ? "retargeted" : "our skeleton", t.frames,
+                    options.fps, t.captions > 0 ? (std::to_string(t.captions) + " caption(s)").c_str() : "captions to be drafted");
+    for (const data::SkippedFile& f : report.skipped) std::printf("skipped %s: %s\n", f.path.c_str(), f.reason.c_str());
+    std::printf("imported %zu of %zu takes into %s\n", report.takes.size(), report.takes.size() + report.skipped.size(),
+                options.out.c_str());
+    if (report.takes.empty()) throw Error(options.source.string() + ": no take could be imported");
+}
+
 }  // namespace
 
 void addDatasetCommands(CLI::App& app) {
@@ -93,6 +109,24 @@ void addDatasetCommands(CLI::App& app) {
     captions->add_option("CLIP", clipId, "clip id")->required();
     captions->add_option("--data", dataDir, "dataset folder (the --out of dataset build)")->required();
     captions->callback([] { printCaptions(clipId, dataDir); });
+
+    static timeline::TakeImportOptions import;
+    static std::string importSource, importOut, importDescriptions;
+    CLI::App* importCmd = dataset->add_subcommand(
+        "import", "Bring your BVH takes (any humanoid skeleton) onto the model skeleton at 30 fps, as a plain-layout folder to fine-tune on");
+    importCmd->add_option("SRC", importSource, "folder of BVH takes (with optional X.txt captions, X.json labels)")
+        ->required()
+        ->check(CLI::ExistingDirectory);
+    importCmd->add_option("--out", importOut, "the plain-layout folder to write (X.bvh + X.txt or X.json)")->required();
+    importCmd->add_option("--descriptions", importDescriptions, "tab-separated captions with 'clip' and 'description' columns")
+        ->check(CLI::ExistingFile);
+    importCmd->add_option("--content", import.defaultContent, "label of takes without captions (their captions get drafted)");
+    importCmd->callback([] {
+        import.source = importSource;
+        import.out = importOut;
+        import.descriptions = importDescriptions;
+        importTakes(import);
+    });
 }
 
 }  // namespace momask::cli

@@ -1,5 +1,7 @@
 // momask train tokenizer|transformer|refiner|evaluator --data DIR --model DIR [--steps N] [--batch B] [--minutes M]
 //              [--resume] [--threads T] [--config JSON|FILE] [--t5 DIR]
+// momask finetune --base MODEL_DIR --data DIR --out MODEL_DIR [--replay DIR] [--evaluator DIR] [--replay-share S] [--val-share V]
+//                 [--steps N] [--minutes M] [--lr LR] [--threads T] [--resume]
 // Ctrl-C stops cleanly after the current step with a checkpoint (a second Ctrl-C kills).
 #include <atomic>
 #include <csignal>
@@ -7,6 +9,7 @@
 #include <string>
 
 #include "app/cli/Command.h"
+#include "engine/train/FineTune.h"
 #include "engine/train/TrainingStage.h"
 #include "engine/util/AtomicFile.h"
 #include "engine/util/Error.h"
@@ -88,7 +91,65 @@ void addStage(CLI::App* group, train::Stage stage, const std::string& descriptio
     cmd->callback([stage, &a] { run(stage, a); });
 }
 
+void printScores(const char* where, const train::ModelScores& s) {
+    std::printf("%-22s %4d clips   val loss %.4f -> %.4f (%+.1f %%)   accuracy %.4f -> %.4f\n", where, s.clips, s.base.loss,
+                s.tuned.loss, 100.0 * (s.tuned.loss - s.base.loss) / s.base.loss, s.base.metrics.at("accuracy"),
+                s.tuned.metrics.at("accuracy"));
+}
+
+void runFineTune(train::FineTuneRequest request) {
+    request.cancel = &interrupted;
+    std::signal(SIGINT, onInterrupt);
+    const train::FineTuneReport report = train::fineTune(request);
+    std::signal(SIGINT, SIG_DFL);
+    const train::TrainingResult& r = report.stage.result;
+    std::printf("finetune: %s at step %lld/%lld in %s\n", train::stopReasonName(r.reason), static_cast<long long>(r.step),
+                static_cast<long long>(report.stage.options.steps), train::formatDuration(r.seconds).c_str());
+    std::printf("local data             %lld train clips, %lld val clips (held-out takes:", static_cast<long long>(report.stage.trainClips),
+                static_cast<long long>(report.stage.valClips));
+    for (const std::string& take : report.valTakes) std::printf(" %s", take.c_str());
+    std::printf(")\n");
+    printScores("local held-out takes", report.local);
+    if (report.baseTest) printScores("parent's test split", *report.baseTest);
+    for (const nlohmann::json& row : report.generated.is_null() ? nlohmann::json::array() : report.generated.at("rows"))
+        std::printf("generated: %-11s  R@1 %.3f  matching %.3f  FID %.2f\n", row.at("name").get<std::string>().c_str(),
+                    row.at("metrics").at("top1").at("mean").get<double>(), row.at("metrics").at("matching").at("mean").get<double>(),
+                    row.at("metrics").at("fid").at("mean").get<double>());
+    std::printf("wrote                  %s\n", report.card.c_str());
+}
+
 }  // namespace
+
+void addFineTuneCommand(CLI::App& app) {
+    static train::FineTuneRequest request;
+    static std::string base, data, out, replay, evaluator;
+    CLI::App* cmd = app.add_subcommand(
+        "finetune", "Fine-tune a model's transformer on your own takes, replaying some of its base data (a new model directory)");
+    cmd->add_option("--base", base, "the model directory to start from")->required()->check(CLI::ExistingDirectory);
+    cmd->add_option("--data", data, "your takes on the model skeleton (`momask dataset import`), or a dataset folder")
+        ->required()->check(CLI::ExistingDirectory);
+    cmd->add_option("--out", out, "the new model directory")->required();
+    cmd->add_option("--replay", replay, "the base model's data (default: the folder its config.json records, when present)");
+    cmd->add_option("--evaluator", evaluator, "also score generated motions for the held-out takes (e.g. assets/models/evaluator)")
+        ->check(CLI::ExistingDirectory);
+    cmd->add_option("--replay-share", request.replayShare, "share of every batch drawn from the base data (0: none)")
+        ->check(CLI::Range(0.0, 0.95));
+    cmd->add_option("--val-share", request.valFraction, "share of your takes held out to measure on (at least one)")
+        ->check(CLI::Range(0.01, 0.9));
+    cmd->add_option("--steps", request.steps, "optimiser steps")->check(CLI::PositiveNumber);
+    cmd->add_option("--minutes", request.minutes, "time budget (stops cleanly with a checkpoint)")->check(CLI::NonNegativeNumber);
+    cmd->add_option("--lr", request.learningRate, "peak learning rate")->check(CLI::PositiveNumber);
+    cmd->add_option("--threads", request.threads, "CPU threads for torch")->check(CLI::PositiveNumber);
+    cmd->add_flag("--resume", request.resume, "continue a stopped fine-tune in --out");
+    cmd->callback([] {
+        request.base = base;
+        request.data = data;
+        request.out = out;
+        request.replay = replay;
+        request.evaluator = evaluator;
+        runFineTune(request);
+    });
+}
 
 void addTrainCommands(CLI::App& app) {
     CLI::App* group = app.add_subcommand("train", "Train the parts of a model directory (tokenizer first, then transformer; refiner any time)");

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
     momask::cli::addBvhCommands(app);
     momask::cli::addDatasetCommands(app);
     momask::cli::addTrainCommands(app);
+    momask::cli::addFineTuneCommand(app);
     momask::cli::addGenerateCommands(app);
     momask::cli::addBenchCommands(app);
     momask::cli::addEvalCommands(app);

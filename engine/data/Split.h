@@ -41,4 +41,12 @@ Split scenarioSplit(const std::string& scenario, const SplitRule& rule = {});
 // Sets Clip::split of every clip from its scenario (Clip::scenario), dataset and labels.
 void assignSplits(std::vector<Clip>& clips, const SplitRule& rule = {});
 
+// For a user's few takes (fine-tuning), where whole scenarios would put them all in one split:
+// every take (Clip::source) is its own unit. Of the takes with a clip of at least minFrames frames
+// (others could not be measured), the max(1, round(valFraction * takes)) with the smallest
+// scenarioHash(source) validate, the others train (none is test; one always trains); segments and
+// mirrored copies go with their take. Throws momask::Error for fewer than 2 takes, none long enough
+// to validate on, or valFraction outside (0, 1).
+void splitByTake(std::vector<Clip>& clips, double valFraction, int minFrames = 0);
+
 }  // namespace momask::data

@@ -102,4 +102,19 @@ MotionBatch MotionBatcher::batch(int64_t index, int batchSize) const {
     return out;
 }
 
+MotionBatch joinBatches(const MotionBatch& first, const MotionBatch& second) {
+    const int64_t frames = std::max(first.features.size(1), second.features.size(1));
+    const auto padded = [frames](const torch::Tensor& f) {
+        return torch::constant_pad_nd(f, {0, 0, 0, frames - f.size(1)});
+    };
+    MotionBatch joined;
+    joined.features = torch::cat({padded(first.features), padded(second.features)}, 0);
+    joined.lengths = torch::cat({first.lengths, second.lengths}, 0);
+    joined.captions = first.captions;
+    joined.captions.insert(joined.captions.end(), second.captions.begin(), second.captions.end());
+    joined.clips = first.clips;
+    joined.clips.insert(joined.clips.end(), second.clips.begin(), second.clips.end());
+    return joined;
+}
+
 }  // namespace momask::train

@@ -57,4 +57,8 @@ private:
     int64_t dim_ = 0;
 };
 
+// The rows of `first` then those of `second` (same feature width), padded with zero rows to the
+// longer T; `clips` keeps each part's indices into its own batcher's clips.
+MotionBatch joinBatches(const MotionBatch& first, const MotionBatch& second);
+
 }  // namespace momask::train

@@ -45,23 +45,6 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-data::Dataset loadDataset(const fs::path& path, const fs::path& cacheDir, std::FILE* console) {
-    if (fs::is_regular_file(path / "dataset.bin")) return data::readDatasetCache(path / "dataset.bin");
-    if (!fs::is_directory(path))
-        throw Error(path.string() + ": neither a dataset folder (with dataset.bin) nor a folder of takes");
-    data::DatasetBuildOptions options;
-    options.root = path;
-    options.cacheDir = cacheDir;
-    int shown = -1;
-    const data::LoadedDataset loaded = data::DatasetBuilder(options).load([&](int done, int total) {
-        const int percent = total > 0 ? done * 10 / total * 10 : 100;
-        if (percent != shown) note(console, "  reading takes: %d%%", shown = percent);
-    });
-    note(console, "dataset %s %s", loaded.origin == data::DatasetOrigin::Cache ? "loaded from" : "built and cached in",
-         cacheDir.c_str());
-    return loaded.dataset;
-}
-
 void checkSections(const json& overrides, const std::set<std::string>& known, Stage stage) {
     if (!overrides.is_object()) throw Error("--config: expected a JSON object");
     for (const auto& item : overrides.items()) {
@@ -94,6 +77,7 @@ struct Prepared {
     std::unique_ptr<features::FeatureCodec> codec;
     TrainingData data;
     bool statsComputed = false;
+    FeatureClips replay;                         // train clips of StageRequest::replay
     std::optional<CheckpointState> checkpoint;   // on resume
     TrainingOptions options;
     double seconds = 0.0;
@@ -113,8 +97,9 @@ Prepared prepare(Stage stage, const StageRequest& request, const model::ModelDir
     if (request.threads) training["threads"] = *request.threads;
     p.options = TrainingOptions::fromJson(training, "--config training");
 
-    const data::Dataset dataset = loadDataset(request.data, request.model / "training" / "dataset", request.console);
+    data::Dataset dataset = loadStageDataset(request.data, request.model / "training" / "dataset", request.console);
     if (dataset.clips.empty()) throw Error(request.data.string() + ": the dataset has no clips");
+    if (request.takeValFraction > 0.0) data::splitByTake(dataset.clips, request.takeValFraction, p.options.minFrames);
     const motion::Skeleton& skeleton = dataset.clips.front().motion.skeleton();
     if (dir.hasSection("skeleton") && !sameJoints(dir.skeleton(), skeleton))
         throw Error(dir.configFile().string() + ": the model's skeleton differs from the dataset's (joint names or parents)");
@@ -132,6 +117,12 @@ Prepared prepare(Stage stage, const StageRequest& request, const model::ModelDir
     torch::set_num_threads(p.options.threads);
     p.data = prepareTrainingData(dataset, *p.codec, stats ? &*stats : nullptr, p.options.threads);
     p.statsComputed = !stats;
+    if (!request.replay.empty()) {
+        const data::Dataset replay = loadStageDataset(request.replay, request.model / "training" / "replay", request.console);
+        if (replay.clips.empty() || !sameJoints(replay.clips.front().motion.skeleton(), skeleton))
+            throw Error(request.replay.string() + ": the replay data has no clips on the dataset's skeleton");
+        p.replay = prepareSplit(replay, data::Split::Train, *p.codec, p.data.stats, p.options.threads);
+    }
     dir.setSkeleton(skeleton, data::kDatasetFps);
     dir.setSection("features", featuresSection(layout));
     if (p.statsComputed) p.data.stats.save(dir.file(model::ModelPart::Stats));
@@ -139,6 +130,9 @@ Prepared prepare(Stage stage, const StageRequest& request, const model::ModelDir
     note(request.console, "data: %zu train clips (%.2f h), %zu val clips; features %s in %.1f s", p.data.train.clips.size(),
          static_cast<double>(p.data.train.frames()) / data::kDatasetFps / 3600.0, p.data.val.clips.size(),
          p.statsComputed ? "and new stats.safetensors" : "normalised with the model's stats", p.seconds);
+    if (!request.replay.empty())
+        note(request.console, "replay: %zu train clips of %s, %.0f %% of every batch", p.replay.clips.size(),
+             request.replay.c_str(), 100.0 * request.replayShare);
     return p;
 }
 
@@ -225,7 +219,11 @@ StageReport tokenizerStage(const StageRequest& request, const model::ModelDirect
 }
 
 StageReport transformerStage(const StageRequest& request, const model::ModelDirectory& dir) {
-    checkSections(request.overrides, {"training", "transformer", "text_encoder"}, Stage::Transformer);
+    checkSections(request.overrides, request.startFromModel ? std::set<std::string>{"training"}
+                                                            : std::set<std::string>{"training", "transformer", "text_encoder"},
+                  Stage::Transformer);
+    if (request.startFromModel && !request.hfT5.empty())
+        throw Error("--t5: a model being fine-tuned keeps its own text encoder");
     dir.require(model::ModelPart::MotionTokenizer);
     const model::TokenizerConfig tokenizerConfig =
         model::TokenizerConfig::fromJson(dir.section("tokenizer"), dir.configFile().string() + ": tokenizer");
@@ -233,8 +231,12 @@ StageReport transformerStage(const StageRequest& request, const model::ModelDire
     tokenizer->load(dir.file(model::ModelPart::MotionTokenizer));
     Prepared p = prepare(Stage::Transformer, request, dir, true);
 
+    const bool fromModel = request.startFromModel && !p.checkpoint;
     model::TextEncoder text{nullptr};
-    if (!request.hfT5.empty()) {
+    if (fromModel) {
+        dir.require(model::ModelPart::Transformer);
+        text = model::TextEncoder(model::TextEncoderImpl::load(dir.path()));
+    } else if (!request.hfT5.empty()) {
         if (request.overrides.contains("text_encoder"))
             throw Error("--config: section 'text_encoder' cannot change a Hugging Face T5 (given with --t5)");
         text = model::TextEncoderImpl::fromHfT5(request.hfT5);
@@ -251,11 +253,15 @@ StageReport transformerStage(const StageRequest& request, const model::ModelDire
     defaults.layout = tokenizerConfig.layout();
     defaults.codebookSize = tokenizerConfig.codebookSize;
     defaults.textDim = static_cast<int>(text->featureDim());
-    const json base = p.checkpoint ? p.checkpoint->config.at("transformer") : model::toJson(defaults);
+    const json base = p.checkpoint ? p.checkpoint->config.at("transformer")
+                      : fromModel  ? dir.section("transformer")
+                                   : model::toJson(defaults);
     const model::TransformerConfig config =
         model::transformerConfigFromJson(merged(base, request.overrides, "transformer"), "--config transformer");
 
-    TransformerTrainer trainer(config, tokenizer, text, p.data, p.options);
+    TransformerTrainer trainer(config, tokenizer, text, p.data, p.options,
+                               {request.replay.empty() ? nullptr : &p.replay, request.replayShare});
+    if (fromModel) model::loadModule(*trainer.transformer(), dir.file(model::ModelPart::Transformer));
     StageReport report = trainAndRecord(Stage::Transformer, request, dir, p, trainer, trainer.batcher());
     model::saveModule(*trainer.transformer(), dir.file(model::ModelPart::Transformer),
                       {{"config", model::toJson(config).dump()}});
@@ -307,6 +313,23 @@ StageReport evaluatorStage(const StageRequest& request, const model::ModelDirect
 }
 
 }  // namespace
+
+data::Dataset loadStageDataset(const fs::path& path, const fs::path& cacheDir, std::FILE* console) {
+    if (fs::is_regular_file(path / "dataset.bin")) return data::readDatasetCache(path / "dataset.bin");
+    if (!fs::is_directory(path))
+        throw Error(path.string() + ": neither a dataset folder (with dataset.bin) nor a folder of takes");
+    data::DatasetBuildOptions options;
+    options.root = path;
+    options.cacheDir = cacheDir;
+    int shown = -1;
+    const data::LoadedDataset loaded = data::DatasetBuilder(options).load([&](int done, int total) {
+        const int percent = total > 0 ? done * 10 / total * 10 : 100;
+        if (percent != shown) note(console, "  reading takes: %d%%", shown = percent);
+    });
+    note(console, "dataset %s %s", loaded.origin == data::DatasetOrigin::Cache ? "loaded from" : "built and cached in",
+         cacheDir.c_str());
+    return loaded.dataset;
+}
 
 const char* stageName(Stage stage) {
     switch (stage) {

@@ -34,6 +34,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/data/Dataset.h"
 #include "engine/train/TrainingLoop.h"
 #include "engine/train/TrainingOptions.h"
 
@@ -58,6 +59,12 @@ struct StageRequest {
     std::optional<int> threads;
     bool resume = false;
     std::filesystem::path hfT5;    // transformer: a Hugging Face T5 v1.1 folder, used frozen
+    // Fine-tuning (FineTune.h), transformer stage only:
+    bool startFromModel = false;   // start from the model directory's transformer and text encoder
+                                   // (their configs: no "transformer"/"text_encoder" overrides)
+    std::filesystem::path replay;  // base data whose train split is replayed (TransformerTrainer.h)
+    double replayShare = 0.0;      // of each train batch's rows
+    double takeValFraction = 0.0;  // > 0: `data` is split by take instead (data::splitByTake)
     const std::atomic<bool>* cancel = nullptr;
     std::function<void(const TrainingProgress&)> onProgress;
     std::FILE* console = stderr;   // notes and progress lines; nullptr: silent
@@ -74,6 +81,10 @@ struct StageReport {
     double prepareSeconds = 0.0;                    // dataset + features before the first step
     std::vector<std::filesystem::path> written;     // model files written
 };
+
+// The dataset at `path`: a dataset folder (dataset.bin), or a root of takes, built once and cached
+// in `cacheDir` (progress notes on `console` when not null).
+data::Dataset loadStageDataset(const std::filesystem::path& path, const std::filesystem::path& cacheDir, std::FILE* console);
 
 // Throws momask::Error for user errors (missing inputs, bad overrides, a checkpoint that does not
 // match); the message names the file or field.

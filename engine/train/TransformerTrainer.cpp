@@ -1,5 +1,7 @@
 #include "engine/train/TransformerTrainer.h"
 
+#include <cmath>
+
 #include "engine/train/TokenizerTrainer.h"
 #include "engine/util/Error.h"
 
@@ -7,7 +9,7 @@ namespace momask::train {
 
 namespace {
 
-constexpr uint64_t kValidationSeed = 0x7A11DA7Eull;
+constexpr uint64_t kValidationSeed = 0x7A11DA7Eull, kReplaySeed = 0x2E9E1A75ull;
 
 void requireMatch(bool same, const std::string& field, const std::string& what) {
     if (!same) throw Error("transformer config: field '" + field + "': must equal " + what);
@@ -22,7 +24,8 @@ model::MotionTokenizer frozen(model::MotionTokenizer tokenizer) {
 }  // namespace
 
 TransformerTrainer::TransformerTrainer(const model::TransformerConfig& config, model::MotionTokenizer tokenizer,
-                                       model::TextEncoder textEncoder, const TrainingData& data, const TrainingOptions& options)
+                                       model::TextEncoder textEncoder, const TrainingData& data, const TrainingOptions& options,
+                                       ReplayClips replay)
     : transformer_(nullptr),
       tokenizer_(frozen(std::move(tokenizer))),
       textEncoder_(std::move(textEncoder)),
@@ -40,6 +43,13 @@ TransformerTrainer::TransformerTrainer(const model::TransformerConfig& config, m
     requireMatch(config.textDim == textEncoder_->featureDim(), "text_dim",
                  "the text encoder's width " + std::to_string(textEncoder_->featureDim()));
     transformer_ = model::MaskedTransformer(config);
+    if (replay.clips) {
+        if (!(replay.share >= 0.0 && replay.share < 1.0))
+            throw Error("replay share " + std::to_string(replay.share) + ": must be in [0, 1)");
+        replayRows_ = std::min(batchSize_ - 1, static_cast<int>(std::lround(replay.share * batchSize_)));
+        if (replayRows_ > 0)
+            replay_.emplace(*replay.clips, tokenizerBatcherOptions(t, options, options.seed ^ kReplaySeed), "replay");
+    }
 }
 
 std::vector<NamedModule> TransformerTrainer::modules() {
@@ -73,7 +83,9 @@ model::TrainingLoss TransformerTrainer::lossOf(const MotionBatch& batch, torch::
 
 StepLoss TransformerTrainer::trainStep(int64_t step, uint64_t stepSeed) {
     torch::Generator generator = at::detail::createCPUGenerator(stepSeed);
-    const model::TrainingLoss loss = lossOf(train_.batch(step, batchSize_), generator);
+    const MotionBatch batch = replay_ ? joinBatches(train_.batch(step, batchSize_ - replayRows_), replay_->batch(step, replayRows_))
+                                      : train_.batch(step, batchSize_);
+    const model::TrainingLoss loss = lossOf(batch, generator);
     return {loss.loss, {{"accuracy", loss.accuracy}}};
 }
 

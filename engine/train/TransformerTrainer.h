@@ -10,8 +10,14 @@
 // Validation: fixed val batches and fixed corruption seeds; loss = mean cross-entropy, metric
 // "accuracy".
 //
+// Replay (fine-tuning, FineTune.h): with ReplayClips, round(share * B) rows of every train batch
+// come from a second batcher over the replay clips (the base model's data, its own seed) and the
+// rest from the train split, so that the model keeps what it knew. Validation uses the val split only.
+//
 // The transformer's config must match the tokenizer (layout, codebookSize) and the text encoder
 // (textDim); the constructor throws momask::Error naming the field otherwise.
+#include <optional>
+
 #include <torch/torch.h>
 
 #include "engine/model/MaskedTransformer.h"
@@ -24,11 +30,17 @@
 
 namespace momask::train {
 
+struct ReplayClips {
+    const FeatureClips* clips = nullptr;   // null: no replay; must outlive the trainer
+    double share = 0.0;                    // of each train batch's rows, in [0, 1)
+};
+
 class TransformerTrainer : public TrainingTask {
 public:
     // `data` must outlive the trainer. The tokenizer is switched to eval mode and never trained.
     TransformerTrainer(const model::TransformerConfig& config, model::MotionTokenizer tokenizer,
-                       model::TextEncoder textEncoder, const TrainingData& data, const TrainingOptions& options);
+                       model::TextEncoder textEncoder, const TrainingData& data, const TrainingOptions& options,
+                       ReplayClips replay = {});
 
     std::string stage() const override { return "transformer"; }
     // "transformer", plus "text_encoder" when it is trained (a frozen one is not checkpointed).
@@ -54,6 +66,8 @@ private:
     model::MotionTokenizer tokenizer_;
     model::TextEncoder textEncoder_;
     MotionBatcher train_, val_;
+    std::optional<MotionBatcher> replay_;
+    int replayRows_ = 0;
     int batchSize_, validationBatches_;
     uint64_t validationSeed_;
 };

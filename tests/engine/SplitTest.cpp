@@ -113,5 +113,44 @@ TEST(Split, UnlabelledClipsSplitByFolderWithOneFolderTraining) {
     EXPECT_EQ(clips[1].split, Split::Train);   // the val folder has the largest hash
 }
 
+TEST(Split, ByTakeHoldsOutWholeTakesWithTheirSegmentsAndMirrors) {
+    std::vector<Clip> clips;
+    for (const std::string take : {"a.bvh", "b.bvh", "c.bvh", "d.bvh", "e.bvh"})
+        for (bool mirrored : {false, true}) {
+            Clip clip;
+            clip.source = take;
+            clip.mirrored = mirrored;
+            clips.push_back(clip);
+            clips.push_back(clip);   // a second segment
+        }
+    splitByTake(clips, 0.2);
+    std::set<std::string> val, train;
+    for (const Clip& c : clips) (c.split == Split::Val ? val : train).insert(c.source);
+    ASSERT_EQ(val.size(), 1u) << "round(0.2 * 5) takes";
+    EXPECT_EQ(train.size(), 4u) << "no take is in both splits";
+    std::string lowest = "a.bvh";
+    for (const std::string take : {"b.bvh", "c.bvh", "d.bvh", "e.bvh"})
+        if (scenarioHash(take) < scenarioHash(lowest)) lowest = take;
+    EXPECT_EQ(*val.begin(), lowest);
+
+    std::vector<Clip> two(clips.begin(), clips.begin() + 8);   // takes a and b
+    splitByTake(two, 0.9);
+    int held = 0;
+    for (const Clip& c : two) held += c.split == Split::Val;
+    EXPECT_EQ(held, 4) << "one take always trains";
+
+    for (Clip& c : two) c.motion = motion::Motion(motion::Skeleton(), c.source == "a.bvh" ? 10 : 100, 30.0f);
+    splitByTake(two, 0.5, 64);
+    for (const Clip& c : two) EXPECT_EQ(c.split, c.source == "b.bvh" ? Split::Val : Split::Train) << "a is too short to measure";
+
+    std::vector<Clip> one(clips.begin(), clips.begin() + 4);
+    try {
+        splitByTake(one, 0.2);
+        ADD_FAILURE() << "one take cannot be split";
+    } catch (const std::exception& e) {
+        EXPECT_NE(std::string(e.what()).find("1 take(s): at least 2"), std::string::npos) << e.what();
+    }
+}
+
 }  // namespace
 }  // namespace momask::data

@@ -123,5 +123,20 @@ TEST(FeatureClips, TrainStatsNormaliseBothSplits) {
     EXPECT_EQ(t.data.val.clips[0].captions.size(), 2u);
 }
 
+TEST(MotionBatcher, JoinedBatchesKeepBothPartsPaddedToTheLongerCrop) {
+    const FeatureClips shortClips = indexedClips({16, 16}), longClips = indexedClips({48, 48});
+    const MotionBatch a = MotionBatcher(shortClips, options()).batch(0, 3);
+    const MotionBatch b = MotionBatcher(longClips, options()).batch(0, 2);
+    const MotionBatch joined = joinBatches(a, b);
+    ASSERT_EQ(joined.features.sizes(), (std::vector<int64_t>{5, 48, 8}));
+    EXPECT_TRUE(torch::equal(joined.features.slice(0, 0, 3).slice(1, 0, 16), a.features));
+    EXPECT_EQ(joined.features.slice(0, 0, 3).slice(1, 16).abs().sum().item<float>(), 0.0f) << "zero rows past the short crops";
+    EXPECT_TRUE(torch::equal(joined.features.slice(0, 3), b.features));
+    EXPECT_TRUE(torch::equal(joined.lengths, torch::tensor({16, 16, 16, 48, 48}, torch::kInt64)));
+    ASSERT_EQ(joined.captions.size(), 5u);
+    EXPECT_EQ(joined.captions[3], b.captions[0]);
+    EXPECT_EQ(joined.clips, (std::vector<int>{a.clips[0], a.clips[1], a.clips[2], b.clips[0], b.clips[1]}));
+}
+
 }  // namespace
 }  // namespace momask::train

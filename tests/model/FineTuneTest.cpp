@@ -1,0 +1,130 @@
+// Fine-tuning end to end on tiny synthetic models: a new directory that starts from the parent's
+// weights, mixes in the parent's data, measures both models on the same batches and names its parent.
+#include "engine/train/FineTune.h"
+
+#include <gtest/gtest.h>
+
+#include "TestData.h"
+#include "TrainerTestData.h"
+#include "engine/data/DatasetCache.h"
+#include "engine/model/ModelDirectory.h"
+#include "engine/util/AtomicFile.h"
+
+namespace momask::train {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const json kTraining = {{"steps", 2},     {"batch_size", 4},     {"min_frames", 64}, {"warmup_steps", 1},
+                        {"log_every", 1}, {"validate_every", 2}, {"validation_batches", 1}};
+
+class FineTune : public testing::Test {
+protected:
+    void SetUp() override {
+        const fs::path scratch = test::scratchDir();
+        const auto writeData = [&](const fs::path& dir, const data::Dataset& dataset) {
+            fs::create_directories(dir);
+            data::writeDatasetCache(dataset, 1, dir / "dataset.bin");
+        };
+        baseData = scratch / "base-data";
+        writeData(baseData, test::trainerDataset());
+        data::Dataset withTest = test::trainerDataset();
+        withTest.clips.back().split = data::Split::Test;   // the parent's held-out test clip
+        replayData = scratch / "replay-data";
+        writeData(replayData, withTest);
+        localData = scratch / "local-data";
+        writeData(localData, test::trainerDataset(80));
+        base = scratch / "base";
+        out = scratch / "tuned";
+
+        StageRequest r;
+        r.data = baseData;
+        r.model = base;
+        r.threads = 2;
+        r.console = nullptr;
+        r.overrides = {{"training", kTraining},
+                       {"tokenizer", {{"width", 32}, {"codeDim", 16}, {"codebookSize", 32}, {"attentionHeads", 2}, {"maxFrames", 64}}},
+                       {"text_tokenizer", {{"vocab_size", 60}}}};
+        runStage(Stage::Tokenizer, r);
+        r.overrides = {{"training", kTraining},
+                       {"transformer", {{"model_dim", 32}, {"layers", 1}, {"heads", 2}, {"feed_forward_dim", 64}, {"token_embedding_dim", 16}}},
+                       {"text_encoder", {{"t5", {{"d_model", 24}, {"d_kv", 8}, {"num_heads", 3}, {"d_ff", 48}, {"num_layers", 1}}}}}};
+        runStage(Stage::Transformer, r);
+    }
+
+    FineTuneRequest request(double learningRate, int64_t steps) const {
+        FineTuneRequest r;
+        r.base = base;
+        r.data = localData;
+        r.out = out;
+        r.replay = replayData;
+        r.replayShare = 0.5;
+        r.steps = steps;
+        r.minutes = 0;
+        r.learningRate = learningRate;
+        r.console = nullptr;
+        return r;
+    }
+
+    fs::path baseData, replayData, localData, base, out;
+};
+
+TEST_F(FineTune, StartsFromTheParentsWeightsAndNamesItsParent) {
+    const std::string parentWeights = readFileBytes(base / "transformer.safetensors");
+    // A vanishing learning rate keeps the parent's weights: both models must then score the same.
+    const FineTuneReport report = fineTune(request(1e-12, 2));
+    EXPECT_EQ(report.stage.result.step, 2);
+    ASSERT_EQ(report.valTakes.size(), 1u) << "round(0.2 x 7 takes)";
+    EXPECT_EQ(report.local.clips, 1);
+    EXPECT_NEAR(report.local.tuned.loss, report.local.base.loss, 1e-4 * report.local.base.loss);
+    ASSERT_TRUE(report.baseTest.has_value()) << "the replay data has a test split";
+    EXPECT_EQ(report.baseTest->clips, 1);
+    EXPECT_NEAR(report.baseTest->tuned.loss, report.baseTest->base.loss, 1e-4 * report.baseTest->base.loss);
+    EXPECT_TRUE(report.generated.is_null()) << "no evaluator was given";
+    EXPECT_EQ(report.stage.trainClips, 5) << "the local train takes (the 20-frame one is dropped, and never held out)";
+
+    EXPECT_EQ(readFileBytes(base / "transformer.safetensors"), parentWeights) << "the parent is never written";
+    const model::ModelDirectory tuned(out);
+    const json parent = tuned.section("parent");
+    EXPECT_EQ(parent.at("model"), fs::absolute(base).string());
+    EXPECT_EQ(parent.at("replay_share"), 0.5);
+    EXPECT_EQ(parent.at("val_takes"), json(report.valTakes));
+    EXPECT_EQ(parent.at("local_val").at("clips"), 1);
+    EXPECT_EQ(tuned.section("training").at("transformer").at("steps"), 2);
+    const std::string card = readFileBytes(out / "MODEL.md");
+    EXPECT_NE(card.find(fs::absolute(base).string()), std::string::npos);
+    EXPECT_NE(card.find("| local held-out takes (1 clips) | validation loss"), std::string::npos) << card;
+    EXPECT_NE(card.find("| parent's test split (1 clips)"), std::string::npos) << card;
+    EXPECT_NE(card.find("Replay: 50 % of every batch"), std::string::npos) << card;
+}
+
+TEST_F(FineTune, TrainsResumesAndRefusesToOverwrite) {
+    const FineTuneReport first = fineTune(request(3e-3, 3));
+    EXPECT_EQ(first.stage.result.step, 3);
+    EXPECT_NE(first.local.tuned.loss, first.local.base.loss) << "the weights moved";
+
+    const std::string again = test::errorOf([&] { fineTune(request(3e-3, 3)); });
+    EXPECT_NE(again.find("already exists; choose a new directory, or resume"), std::string::npos) << again;
+    FineTuneRequest more = request(3e-3, 5);
+    more.resume = true;
+    const FineTuneReport resumed = fineTune(more);
+    EXPECT_EQ(resumed.stage.result.step, 5) << "continues the checkpoint";
+    EXPECT_DOUBLE_EQ(resumed.local.base.loss, first.local.base.loss) << "the parent's score does not depend on the run";
+}
+
+TEST_F(FineTune, ClearErrors) {
+    FineTuneRequest self = request(1e-4, 2);
+    fs::create_directories(base);
+    self.out = base;
+    EXPECT_NE(test::errorOf([&] { fineTune(self); }).find("needs its own directory"), std::string::npos);
+    FineTuneRequest share = request(1e-4, 2);
+    share.replayShare = 1.0;
+    EXPECT_NE(test::errorOf([&] { fineTune(share); }).find("--replay-share"), std::string::npos);
+    FineTuneRequest noParent = request(1e-4, 2);
+    noParent.base = base / "missing";
+    EXPECT_NE(test::errorOf([&] { fineTune(noParent); }).find("missing"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace momask::train
