@@ -9,6 +9,7 @@
 
 #include "engine/motion/Bvh.h"
 #include "engine/motion/ForwardKinematics.h"
+#include "engine/util/AssetPaths.h"
 #include "engine/util/Error.h"
 
 namespace momask::ui {
@@ -38,6 +39,18 @@ PanelRects layout(const PanelSizes& panels) {
     return r;
 }
 
+std::filesystem::path shippedModel() {
+    try {
+        return findAsset("models/default");
+    } catch (const std::exception&) {
+        return {};   // the generation job reports the missing model when it is used
+    }
+}
+
+std::filesystem::path modelsFolderBeside(const std::filesystem::path& settingsFile) {
+    return (settingsFile.empty() ? std::filesystem::current_path() : settingsFile.parent_path()) / "models";
+}
+
 int defaultGenerationThreads() {
     const unsigned cores = std::thread::hardware_concurrency();
     return cores > 1 ? static_cast<int>(cores) - 1 : 1;
@@ -49,7 +62,12 @@ StudioApp::StudioApp(const StudioOptions& options)
     : settingsFile_(options.settingsFile),
       viewport_(notifications_),
       job_(options.modelDir, options.generationThreads > 0 ? options.generationThreads : defaultGenerationThreads()),
-      timeline_(notifications_, options.settingsFile.empty() ? std::filesystem::path() : options.settingsFile.parent_path()) {
+      timeline_(notifications_, options.settingsFile.empty() ? std::filesystem::path() : options.settingsFile.parent_path()),
+      annotation_(notifications_),
+      fineTune_(notifications_, modelsFolderBeside(options.settingsFile)) {
+    modelDir_ = options.modelDir.empty() ? shippedModel() : options.modelDir;
+    modelsFolder_ = modelsFolderBeside(options.settingsFile);
+    std::snprintf(modelPath_, sizeof modelPath_, "%s", modelDir_.c_str());
     if (settingsFile_.empty()) return;
     timeline_.recoverAutosave();
     std::string warning;
@@ -102,6 +120,17 @@ bool StudioApp::openBvh(const std::string& path) {
         notifications_.push(Notifications::Kind::Error, e.what());
         return false;
     }
+}
+
+bool StudioApp::useModel(const std::filesystem::path& dir) {
+    if (!job_.setModelDirectory(dir)) {
+        notifications_.push(Notifications::Kind::Error, "A generation is running; switch models when it ends");
+        return false;
+    }
+    modelDir_ = dir;
+    std::snprintf(modelPath_, sizeof modelPath_, "%s", dir.c_str());
+    notifications_.push(Notifications::Kind::Info, "Generating with " + dir.filename().string() + " (it loads with the next generation)");
+    return true;
 }
 
 bool StudioApp::startGeneration() {
@@ -245,6 +274,11 @@ void StudioApp::handleShortcuts() {
 
 void StudioApp::drawMenu() {
     if (!ImGui::BeginMainMenuBar()) return;
+    if (ImGui::BeginMenu("Data")) {
+        ImGui::MenuItem("Annotate takes...", nullptr, &showAnnotation_);
+        ImGui::MenuItem("Fine-tune...", nullptr, &showFineTune_);
+        ImGui::EndMenu();
+    }
     if (ImGui::BeginMenu("View")) {
         ViewOptions& o = viewport_.options();
         ImGui::MenuItem("Character", nullptr, &o.character);
@@ -285,6 +319,42 @@ void StudioApp::drawVariants() {
     }
 }
 
+void StudioApp::drawModelSection() {
+    if (!ImGui::CollapsingHeader("Model")) return;
+    const std::filesystem::path shipped = shippedModel();
+    std::vector<std::filesystem::path> models = {shipped};
+    std::error_code error;
+    for (const auto& entry : std::filesystem::directory_iterator(modelsFolder_, error))
+        if (std::filesystem::exists(entry.path() / "config.json")) models.push_back(entry.path());
+    std::sort(models.begin() + 1, models.end());
+    for (const std::filesystem::path& dir : models) {
+        const std::string label = dir == shipped ? "default" : dir.filename().string();
+        if (ImGui::RadioButton(label.c_str(), dir == modelDir_) && dir != modelDir_) useModel(dir);
+    }
+    ImGui::SetNextItemWidth(-ImGui::CalcTextSize("Use").x - 2 * ImGui::GetStyle().FramePadding.x - ImGui::GetStyle().ItemSpacing.x);
+    ImGui::InputTextWithHint("##model", "model directory", modelPath_, sizeof modelPath_);
+    ImGui::SameLine();
+    if (ImGui::Button("Use")) useModel(modelPath_);
+}
+
+void StudioApp::showAnnotated(AnnotationPanel::Shown shown) {
+    variants_.clear();
+    shownSettings_.reset();
+    showMotion(std::move(shown.motion), shown.name);
+}
+
+bool StudioApp::showAnnotatedTake(int take) {
+    std::optional<AnnotationPanel::Shown> shown = annotation_.select(take);
+    if (shown) showAnnotated(std::move(*shown));
+    return shown.has_value();
+}
+
+void StudioApp::drawDataWindows() {
+    if (std::optional<AnnotationPanel::Shown> shown = annotation_.draw(&showAnnotation_)) showAnnotated(std::move(*shown));
+    const std::string takes = annotation_.set() ? annotation_.set()->root().string() : std::string();
+    if (std::optional<std::filesystem::path> use = fineTune_.draw(&showFineTune_, modelDir_, takes)) useModel(*use);
+}
+
 void StudioApp::drawLeftPanel() {
     const PanelRects r = layout(settings_.panels);
     ImGui::SetNextWindowPos(r.leftPos);
@@ -293,6 +363,7 @@ void StudioApp::drawLeftPanel() {
     readPanelSize(&PanelSizes::left, false);
     drawGenerationSection();
     drawVariants();
+    drawModelSection();
     if (ImGui::CollapsingHeader("Prompt rewriting")) promptPanel_.drawRewriteSettings(settings_.rewrite);
     if (ImGui::CollapsingHeader("Open BVH", ImGuiTreeNodeFlags_DefaultOpen)) {
         ImGui::TextWrapped("A BVH file path (or drop a file on the window)");
@@ -415,6 +486,7 @@ void StudioApp::frame(float dt, double now) {
     drawRightPanel();
     drawBottomPanel();
     drawViewport();
+    drawDataWindows();
     notifications_.draw(now);
 }
 

@@ -1,8 +1,9 @@
 #pragma once
 // The MoMask Studio window contents: panels laid out like a DCC tool (viewport centre, prompt and
 // decoding progress left, properties right, playback bottom). Owns no long work: generation runs
-// on a GenerationJob's worker thread, prompt rewriting on a RewriteJob's, and every frame only
-// reads their state and progress.
+// on a GenerationJob's worker thread, prompt rewriting on a RewriteJob's, fine-tuning on a
+// FineTuneJob's, and every frame only reads their state and progress. The Data menu opens the
+// annotation and fine-tune windows; the Model section switches the model generations use.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -10,7 +11,9 @@
 
 #include "engine/rewrite/RewriteJob.h"
 #include "engine/generate/GenerationJob.h"
+#include "ui/AnnotationPanel.h"
 #include "ui/DecodingProgressPanel.h"
+#include "ui/FineTunePanel.h"
 #include "ui/MotionTrack.h"
 #include "ui/Notifications.h"
 #include "ui/Playback.h"
@@ -45,6 +48,16 @@ public:
     // Saves the timeline and the character binding (file, units, joint mapping) to `file`.
     bool saveProject(const std::filesystem::path& file);
     TimelineController& timeline() { return timeline_; }
+    // Generations use this model directory from the next one on; false (with a notification) while
+    // one runs.
+    bool useModel(const std::filesystem::path& dir);
+    const std::filesystem::path& modelDirectory() const { return modelDir_; }
+    AnnotationPanel& annotation() { return annotation_; }
+    FineTunePanel& fineTune() { return fineTune_; }
+    void showAnnotation(bool shown) { showAnnotation_ = shown; }
+    // Selects take i of the annotation panel and plays it (what clicking it in the list does).
+    bool showAnnotatedTake(int take);
+    void showFineTune(bool shown) { showFineTune_ = shown; }
     // Writes the remembered layout and options (StudioSettings) now; errors become notifications.
     void saveSettings();
     // One UI frame: input, panels, viewport rendering. dt in seconds.
@@ -75,12 +88,18 @@ private:
     void readPanelSize(float PanelSizes::*member, bool height);
     void drawTimeline();
     void drawProjectSection();
+    void drawModelSection();
+    void drawDataWindows();
+    void showAnnotated(AnnotationPanel::Shown shown);
     void handleTimelineAction(const TimelineAction& action);
     void showTimelineTrack();
 
     std::filesystem::path settingsFile_;
     StudioSettings settings_;
     Notifications notifications_;
+    std::filesystem::path modelDir_;       // what generations use (the shipped default when not given)
+    std::filesystem::path modelsFolder_;   // where fine-tuned models go (beside the settings)
+    char modelPath_[1024] = {};
     Playback playback_;
     ViewportPanel viewport_;
     std::optional<MotionTrack> track_;
@@ -105,6 +124,10 @@ private:
     char projectPath_[1024] = {}, exportPath_[1024] = {};
     timeline::ExportOptions exportOptions_;
     bool exportMetres_ = true;
+
+    AnnotationPanel annotation_;
+    FineTunePanel fineTune_;
+    bool showAnnotation_ = false, showFineTune_ = false;
 };
 
 }  // namespace momask::ui

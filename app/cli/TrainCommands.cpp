@@ -93,8 +93,7 @@ void addStage(CLI::App* group, train::Stage stage, const std::string& descriptio
 
 void printScores(const char* where, const train::ModelScores& s) {
     std::printf("%-22s %4d clips   val loss %.4f -> %.4f (%+.1f %%)   accuracy %.4f -> %.4f\n", where, s.clips, s.base.loss,
-                s.tuned.loss, 100.0 * (s.tuned.loss - s.base.loss) / s.base.loss, s.base.metrics.at("accuracy"),
-                s.tuned.metrics.at("accuracy"));
+                s.tuned.loss, 100.0 * (s.tuned.loss - s.base.loss) / s.base.loss, s.base.accuracy, s.tuned.accuracy);
 }
 
 void runFineTune(train::FineTuneRequest request) {

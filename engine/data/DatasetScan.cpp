@@ -79,6 +79,11 @@ DatasetScan scanDataset(const fs::path& rootIn) {
                         continue;
                     }
                 } else {
+                    if (const fs::path flag = beside(file, ".flagged"); !flag.empty()) {
+                        addInput(flag);
+                        scan.skipped.push_back({take.relative, "flagged as bad (" + flag.filename().string() + " beside it)"});
+                        continue;
+                    }
                     take.dataset = folder.filename().string();
                     take.captionFile = beside(file, ".txt");
                     if (!take.captionFile.empty()) addInput(take.captionFile);

@@ -6,7 +6,8 @@
 //     the dataset name is the parent's folder name ("dataset-1"). A json without its BVH, or a BVH
 //     without its json, is reported as skipped.
 //   Plain: any other `X.bvh` (extension in any case), with `X.txt` captions and/or `X.json` labels
-//     beside it (PlainLayout.h); the dataset name is the BVH's parent folder name.
+//     beside it (PlainLayout.h); the dataset name is the BVH's parent folder name. A take with an
+//     `X.flagged` file beside it (the annotation panel's flag) is reported as skipped.
 // Scanning lists and stats files only; it parses nothing (the cache check runs it on every load).
 #include <cstdint>
 #include <filesystem>

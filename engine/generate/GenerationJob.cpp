@@ -124,6 +124,20 @@ bool GenerationJob::start(GenerationTask task) {
     return true;
 }
 
+bool GenerationJob::setModelDirectory(std::filesystem::path modelDir) {
+    {
+        std::lock_guard<std::mutex> lock(shared_->mutex);
+        if (shared_->state == JobState::Loading || shared_->state == JobState::Running) return false;
+    }
+    if (worker_.joinable()) worker_.join();   // not busy: the worker has finished or is returning
+    std::lock_guard<std::mutex> lock(shared_->mutex);
+    shared_->requestedDir = std::move(modelDir);
+    shared_->generator.reset();
+    shared_->loadedDir.clear();
+    shared_->maxSeconds = 0.0;
+    return true;
+}
+
 void GenerationJob::cancel() { shared_->cancel = true; }
 
 void GenerationJob::wait() {

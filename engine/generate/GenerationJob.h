@@ -63,6 +63,9 @@ public:
     // The finished result, handed over once; nullopt otherwise.
     std::optional<GenerationResult> takeResult();
     std::string error() const;   // the message of the last failure
+    // Switches to another model directory (empty: the shipped default), loaded by the next start().
+    // False (and nothing changes) while a generation is loading or running.
+    bool setModelDirectory(std::filesystem::path modelDir);
     // The model directory once loaded (empty before) and its frame rate / longest clip in seconds.
     std::filesystem::path modelDirectory() const;
     double maxSeconds() const;   // 0 before the model is loaded

@@ -57,7 +57,7 @@ fs::path baseData(const FineTuneRequest& r, const model::ModelDirectory& base) {
 }
 
 // The transformer of `modelDir` scored on `clips` as TransformerTrainer::validate does.
-Validation scoreModel(const fs::path& modelDir, const FeatureClips& clips, const TrainingOptions& options) {
+TransformerScore scoreModel(const fs::path& modelDir, const FeatureClips& clips, const TrainingOptions& options) {
     const model::ModelDirectory dir(modelDir);
     TrainingData data;
     data.train = clips;
@@ -68,7 +68,8 @@ Validation scoreModel(const fs::path& modelDir, const FeatureClips& clips, const
     model::loadModule(*trainer.transformer(), dir.file(model::ModelPart::Transformer));
     for (auto& module : trainer.modules()) module.second->eval();
     torch::NoGradGuard noGrad;
-    return trainer.validate();
+    const Validation v = trainer.validate();
+    return {v.loss, v.metrics.at("accuracy")};
 }
 
 ModelScores scoreBoth(const FineTuneRequest& r, const FeatureClips& clips, const TrainingOptions& options) {
@@ -110,7 +111,7 @@ std::string generatedRows(const json& report) {
 }
 
 json scoresJson(const ModelScores& s) {
-    const auto one = [](const Validation& v) { return json{{"loss", v.loss}, {"accuracy", v.metrics.at("accuracy")}}; };
+    const auto one = [](const TransformerScore& v) { return json{{"loss", v.loss}, {"accuracy", v.accuracy}}; };
     return {{"clips", s.clips}, {"before", one(s.base)}, {"after", one(s.tuned)}};
 }
 
@@ -120,7 +121,7 @@ std::string changeText(double before, double after) {
 }
 
 std::string scoreRows(const std::string& where, const ModelScores& s) {
-    const double accBefore = s.base.metrics.at("accuracy"), accAfter = s.tuned.metrics.at("accuracy");
+    const double accBefore = s.base.accuracy, accAfter = s.tuned.accuracy;
     return "| " + where + " (" + std::to_string(s.clips) + " clips) | validation loss (nats, lower is better) | " + decimals(s.base.loss, 4) +
            " | " + decimals(s.tuned.loss, 4) + " | " + changeText(s.base.loss, s.tuned.loss) + " |\n| | masked-token accuracy | " +
            decimals(accBefore, 4) + " | " + decimals(accAfter, 4) + " | " + changeText(accBefore, accAfter) + " |\n";

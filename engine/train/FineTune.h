@@ -54,8 +54,13 @@ struct FineTuneRequest {
     std::FILE* console = stderr;
 };
 
+struct TransformerScore {
+    double loss = 0.0;       // masked-token cross-entropy, nats
+    double accuracy = 0.0;   // top-1 over the masked slots
+};
+
 struct ModelScores {
-    Validation base, tuned;   // BASE's and OUT's
+    TransformerScore base, tuned;   // BASE's and OUT's
     int clips = 0;            // of the split they were measured on
 };
 

@@ -1,5 +1,7 @@
 #include "engine/train/TrainingLoop.h"
 
+#include "engine/train/TrainingTask.h"
+
 #include <chrono>
 #include <cmath>
 #include <limits>

@@ -25,9 +25,10 @@
 
 #include "engine/train/TrainingOptions.h"
 #include "engine/train/TrainingProgress.h"
-#include "engine/train/TrainingTask.h"
 
 namespace momask::train {
+
+class TrainingTask;   // TrainingTask.h (torch)
 
 struct LoopControl {
     std::filesystem::path folder;                         // checkpoints and log (created if needed)

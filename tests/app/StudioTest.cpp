@@ -177,3 +177,19 @@ TEST(Studio, ProjectOpensOnTheTimeline) {
         }
     EXPECT_GT(stripPixels, 5000) << "no timeline strip";
 }
+
+// The annotation window over a folder of takes: its first take plays in the viewport beside it.
+TEST(Studio, AnnotationWindowPlaysTheFirstTake) {
+    const auto dir = momask::test::scratchDir();
+    std::filesystem::create_directories(dir / "takes");
+    momask::motion::writeBvh(momask::test::walkingMotion(momask::test::bandaiLikeCharacter(), 90, 30.0f), dir / "takes" / "walk.bvh");
+    const std::string args = "--size 1280x720 --frame 30 --finetune-window --annotate '" + (dir / "takes").string() + "' ";
+    ASSERT_EQ(runStudio(args + "--screenshot '" + (dir / "a.png").string() + "'", dir / "a.txt"), 0);
+    const Image a = loadPng(dir / "a.png");
+    ASSERT_EQ(a.width, 1280);
+    EXPECT_GT(figurePixels(a, 580, 40, 960, 560) + characterPixels(a, 580, 40, 960, 560), 1000) << "the take is not playing";
+    EXPECT_NE(runStudio("--annotate '" + (dir / "takes" / "walk.bvh").string() + "' --screenshot '" + (dir / "b.png").string() + "'",
+                        dir / "b.txt"),
+              0)
+        << "a file is not a folder of takes";
+}

@@ -2,12 +2,16 @@
 // weights, mixes in the parent's data, measures both models on the same batches and names its parent.
 #include "engine/train/FineTune.h"
 
+#include <chrono>
+#include <thread>
+
 #include <gtest/gtest.h>
 
 #include "TestData.h"
 #include "TrainerTestData.h"
 #include "engine/data/DatasetCache.h"
 #include "engine/model/ModelDirectory.h"
+#include "engine/train/FineTuneJob.h"
 #include "engine/util/AtomicFile.h"
 
 namespace momask::train {
@@ -124,6 +128,36 @@ TEST_F(FineTune, ClearErrors) {
     FineTuneRequest noParent = request(1e-4, 2);
     noParent.base = base / "missing";
     EXPECT_NE(test::errorOf([&] { fineTune(noParent); }).find("missing"), std::string::npos);
+}
+
+TEST_F(FineTune, RunsOnAWorkerWithLiveProgressAndCancelKeepsAResumableModel) {
+    FineTuneJob job;
+    FineTuneRequest endless = request(3e-3, 100000);
+    ASSERT_TRUE(job.start(endless));
+    EXPECT_FALSE(job.start(endless)) << "one fine-tune at a time";
+    while (job.history().empty()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    job.cancel();
+    job.wait();
+    ASSERT_EQ(job.state(), FineTuneState::Finished) << job.error();
+    std::optional<FineTuneReport> cancelled = job.takeResult();
+    ASSERT_TRUE(cancelled.has_value());
+    EXPECT_FALSE(job.takeResult().has_value()) << "handed over once";
+    EXPECT_EQ(cancelled->stage.result.reason, StopReason::Cancelled);
+    EXPECT_LT(cancelled->stage.result.step, 100000);
+    EXPECT_GT(job.history().back().step, 0);
+    EXPECT_TRUE(fs::exists(out / "MODEL.md")) << "the model at the cancelled step is exported and measured";
+
+    FineTuneRequest resume = request(3e-3, cancelled->stage.result.step + 2);
+    resume.resume = true;
+    ASSERT_TRUE(job.start(resume));
+    job.wait();
+    ASSERT_EQ(job.state(), FineTuneState::Finished) << job.error();
+    EXPECT_EQ(job.takeResult()->stage.result.step, cancelled->stage.result.step + 2);
+
+    ASSERT_TRUE(job.start(request(3e-3, 2)));   // into the existing folder, without resume
+    job.wait();
+    EXPECT_EQ(job.state(), FineTuneState::Failed);
+    EXPECT_NE(job.error().find("already exists"), std::string::npos) << job.error();
 }
 
 }  // namespace

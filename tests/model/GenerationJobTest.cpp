@@ -99,5 +99,25 @@ TEST(GenerationJob, DestroyingABusyJobCancelsAndJoins) {
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 30.0);
 }
 
+TEST(GenerationJob, SwitchesModelsBetweenGenerationsOnly) {
+    const auto first = test::writeTinyModel(test::scratchDir() / "first");
+    const auto second = test::writeTinyModel(first.parent_path() / "second");
+    GenerationJob job(first, 1);
+    ASSERT_TRUE(job.start(walkRequest(4)));
+    job.wait();
+    ASSERT_EQ(job.modelDirectory(), first) << job.error();
+    ASSERT_TRUE(job.start(walkRequest(4000)));
+    EXPECT_FALSE(job.setModelDirectory(second)) << "not while a generation runs";
+    job.cancel();
+    job.wait();
+    ASSERT_TRUE(job.setModelDirectory(second));
+    EXPECT_TRUE(job.modelDirectory().empty()) << "the new model loads with the next start";
+    EXPECT_EQ(job.maxSeconds(), 0.0);
+    ASSERT_TRUE(job.start(walkRequest(4)));
+    job.wait();
+    EXPECT_EQ(job.state(), JobState::Finished) << job.error();
+    EXPECT_EQ(job.modelDirectory(), second);
+}
+
 }  // namespace
 }  // namespace momask::generate

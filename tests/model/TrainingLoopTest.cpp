@@ -1,4 +1,5 @@
 #include "engine/train/TrainingLoop.h"
+#include "engine/train/TrainingTask.h"
 
 #include <fstream>
 
