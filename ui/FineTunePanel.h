@@ -27,7 +27,7 @@ public:
     const std::optional<train::FineTuneReport>& report() const { return report_; }
 
     char data[1024] = {}, out[1024] = {}, replay[1024] = {}, evaluator[1024] = {};
-    int steps = 250;
+    int steps = 200;
     float minutes = 15.0f, replayShare = 0.5f;
 
 private:

@@ -4,8 +4,9 @@
 //                       [--threads T] [--json OUT.json] [--report OUT.md]
 //   The paper's text-to-motion table (engine/benchmark/Benchmark.h) on the dataset's test split:
 //   real motions, one generated row per --model, the nearest-neighbour retrieval baseline and one
-//   tokenizer reconstruction row per --model and per --tokenizer (a model directory with only a
-//   trained motion tokenizer), each with its MPJPE on the whole test clips.
+//   tokenizer reconstruction row per distinct motion tokenizer of the --model and --tokenizer
+//   directories (a --tokenizer directory needs only a trained motion tokenizer), each with its
+//   MPJPE on the whole test clips.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -103,11 +104,23 @@ void run(const BenchmarkArgs& a) {
         const auto [name, dir] = nameAndDirectory(spec, "--model");
         models.push_back({name, std::make_shared<model::MotionModel>(model::MotionModel::load(dir))});
     }
+    // One reconstruction row per distinct tokenizer (models that share one, byte for byte, share its row).
     std::vector<std::pair<std::string, model::ModelDirectory>> tokenizers;
-    for (const NamedModel& m : models) tokenizers.emplace_back(m.name + " tokenizer reconstruction", m.model->directory());
+    std::vector<std::string> tokenizerBytes;
+    const auto addTokenizer = [&](const std::string& name, const model::ModelDirectory& dir) {
+        std::string bytes = readFileBytes(dir.file(model::ModelPart::MotionTokenizer));
+        for (size_t i = 0; i < tokenizers.size(); ++i)
+            if (tokenizerBytes[i] == bytes) {
+                std::fprintf(stderr, "%s: the same motion tokenizer as '%s', whose row it shares\n", name.c_str(), tokenizers[i].first.c_str());
+                return;
+            }
+        tokenizers.emplace_back(name + " tokenizer reconstruction", dir);
+        tokenizerBytes.push_back(std::move(bytes));
+    };
+    for (const NamedModel& m : models) addTokenizer(m.name, m.model->directory());
     for (const std::string& spec : a.tokenizers) {
         const auto [name, dir] = nameAndDirectory(spec, "--tokenizer");
-        tokenizers.emplace_back(name + " tokenizer reconstruction", model::ModelDirectory(dir));
+        addTokenizer(name, model::ModelDirectory(dir));
     }
 
     const data::Dataset dataset = data::readDatasetCache(cache);

@@ -132,13 +132,13 @@ void addFineTuneCommand(CLI::App& app) {
     cmd->add_option("--evaluator", evaluator, "also score generated motions for the held-out takes (e.g. assets/models/evaluator)")
         ->check(CLI::ExistingDirectory);
     cmd->add_option("--replay-share", request.replayShare, "share of every batch drawn from the base data (0: none)")
-        ->check(CLI::Range(0.0, 0.95));
+        ->check(CLI::Range(0.0, 0.95))->capture_default_str();
     cmd->add_option("--val-share", request.valFraction, "share of your takes held out to measure on (at least one)")
-        ->check(CLI::Range(0.01, 0.9));
-    cmd->add_option("--steps", request.steps, "optimiser steps")->check(CLI::PositiveNumber);
-    cmd->add_option("--minutes", request.minutes, "time budget (stops cleanly with a checkpoint)")->check(CLI::NonNegativeNumber);
-    cmd->add_option("--lr", request.learningRate, "peak learning rate")->check(CLI::PositiveNumber);
-    cmd->add_option("--threads", request.threads, "CPU threads for torch")->check(CLI::PositiveNumber);
+        ->check(CLI::Range(0.01, 0.9))->capture_default_str();
+    cmd->add_option("--steps", request.steps, "optimiser steps")->check(CLI::PositiveNumber)->capture_default_str();
+    cmd->add_option("--minutes", request.minutes, "time budget (stops cleanly with a checkpoint)")->check(CLI::NonNegativeNumber)->capture_default_str();
+    cmd->add_option("--lr", request.learningRate, "peak learning rate")->check(CLI::PositiveNumber)->capture_default_str();
+    cmd->add_option("--threads", request.threads, "CPU threads for torch")->check(CLI::PositiveNumber)->capture_default_str();
     cmd->add_flag("--resume", request.resume, "continue a stopped fine-tune in --out");
     cmd->callback([] {
         request.base = base;

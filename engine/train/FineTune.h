@@ -44,9 +44,9 @@ struct FineTuneRequest {
     std::filesystem::path evaluator; // optional: score generated motions too (step 4)
     double replayShare = 0.5;        // of every batch's rows, in [0, 1); 0: no base data at all
     double valFraction = 0.2;        // of the local takes (at least one)
-    int64_t steps = 250;
+    int64_t steps = 200;
     double minutes = 15.0;           // time budget (0: none)
-    double learningRate = 1e-4;      // peak, after a 20-step warm-up, cosine decay
+    double learningRate = 5e-5;      // peak, after a 20-step warm-up, cosine decay
     int threads = 2;
     bool resume = false;
     const std::atomic<bool>* cancel = nullptr;
