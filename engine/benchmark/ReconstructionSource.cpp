@@ -1,5 +1,6 @@
 #include "engine/benchmark/ReconstructionSource.h"
 
+#include "engine/model/ConvBlocks.h"
 #include "engine/util/Error.h"
 
 namespace momask::benchmark {
@@ -18,9 +19,7 @@ MotionSet ReconstructionSource::motionsFor(const TestBatch& batch, uint64_t) {
     const torch::Tensor features = space_.toStats(batch.real.features, stats_);
     const torch::Tensor& lengths = batch.real.lengths;
     const torch::Tensor decoded = tokenizer_->decode(tokenizer_->encode(features, lengths), lengths);
-    const torch::Tensor valid =
-        (torch::arange(decoded.size(1)).unsqueeze(0) < batch.real.lengths.unsqueeze(1)).unsqueeze(2).to(torch::kFloat32);
-    return {space_.fromStats(decoded, stats_) * valid, batch.real.lengths};
+    return {space_.fromStats(decoded, stats_) * model::validFrameMask(lengths, decoded.size(1), torch::kFloat32), lengths};
 }
 
 }  // namespace momask::benchmark

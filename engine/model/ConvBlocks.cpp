@@ -48,6 +48,10 @@ torch::Tensor paddingMask(const torch::Tensor& lengths, int64_t steps) {
     return t.unsqueeze(0) >= lengths.to(torch::kLong).unsqueeze(1);
 }
 
+torch::Tensor validFrameMask(const torch::Tensor& lengths, int64_t frames, torch::Dtype dtype) {
+    return paddingMask(lengths, frames).logical_not().unsqueeze(2).to(dtype);
+}
+
 void initXavierNormal(torch::nn::Module& module) {
     torch::NoGradGuard noGrad;
     for (auto& m : module.modules(/*include_self=*/false)) {   // callable from a constructor

@@ -46,6 +46,8 @@ TORCH_MODULE(AttnBlock);
 
 // Padding mask [B, T] bool, true where t >= lengths[b] (the key-padding convention of attention).
 torch::Tensor paddingMask(const torch::Tensor& lengths, int64_t steps);
+// Valid-frame mask [B, T, 1] of `dtype`: 1 where t < lengths[b], 0 past them (to zero padded rows).
+torch::Tensor validFrameMask(const torch::Tensor& lengths, int64_t frames, torch::Dtype dtype);
 
 // Spec §2.1 init: Xavier-normal weights and zero biases for every Conv1d and Linear under `module`
 // (attention output projections included; the attention input projection keeps its default init).

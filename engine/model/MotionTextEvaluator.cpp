@@ -1,5 +1,6 @@
 #include "engine/model/MotionTextEvaluator.h"
 
+#include "engine/model/ConvBlocks.h"
 #include "engine/model/ModelDirectory.h"
 #include "engine/model/TensorIO.h"
 #include "engine/util/SafeTensors.h"
@@ -70,7 +71,7 @@ MotionTextEvaluatorImpl::MotionTextEvaluatorImpl(const EvaluatorConfig& config, 
 
 torch::Tensor MotionTextEvaluatorImpl::patchPadding(const torch::Tensor& lengths, int64_t patches) const {
     const torch::Tensor valid = torch::div(lengths + (config_.patchFrames - 1), config_.patchFrames, "floor");
-    return torch::arange(patches, lengths.options()).unsqueeze(0) >= valid.unsqueeze(1);
+    return paddingMask(valid, patches);
 }
 
 LatentDistribution MotionTextEvaluatorImpl::encodeMotion(const torch::Tensor& features, const torch::Tensor& lengths) {
@@ -81,8 +82,7 @@ LatentDistribution MotionTextEvaluatorImpl::encodeMotion(const torch::Tensor& fe
     if (frames > config_.maxFrames)
         throw Error("evaluator: " + std::to_string(frames) + " frames exceed its max_frames " + std::to_string(config_.maxFrames));
     const int64_t patches = (frames + p - 1) / p;
-    const torch::Tensor valid = (torch::arange(frames, lengths.options()).unsqueeze(0) < lengths.unsqueeze(1)).unsqueeze(2);
-    torch::Tensor x = features.narrow(2, 0, config_.motionDim) * valid.to(features.scalar_type());
+    torch::Tensor x = features.narrow(2, 0, config_.motionDim) * validFrameMask(lengths, frames, features.scalar_type());
     x = torch::constant_pad_nd(x, {0, 0, 0, patches * p - frames}).reshape({batch, patches, p * config_.motionDim});
     return motion_encoder->forward(motion_embedding(x), patchPadding(lengths, patches));
 }
@@ -102,8 +102,7 @@ torch::Tensor MotionTextEvaluatorImpl::decode(const torch::Tensor& latent, const
     for (DecoderLayer& layer : decoderLayers_)
         x = layer->forward(x, selfBias, layer->multihead_attn->projectKeyValues(memoryTokens), memoryBias);
     const torch::Tensor rows = decoder_output(x).reshape({batch, patches * p, config_.motionDim}).narrow(1, 0, frames);
-    const torch::Tensor valid = (torch::arange(frames, lengths.options()).unsqueeze(0) < lengths.unsqueeze(1)).unsqueeze(2);
-    return rows * valid.to(rows.scalar_type());
+    return rows * validFrameMask(lengths, frames, rows.scalar_type());
 }
 
 EvaluatorLoss MotionTextEvaluatorImpl::trainingLoss(const torch::Tensor& features, const torch::Tensor& lengths,
@@ -113,8 +112,7 @@ EvaluatorLoss MotionTextEvaluatorImpl::trainingLoss(const torch::Tensor& feature
     const torch::Tensor zm = sample(m, generator), zt = sample(t, generator);
     const int64_t frames = features.size(1);
     const torch::Tensor target = features.narrow(2, 0, config_.motionDim);
-    const torch::Tensor valid =
-        (torch::arange(frames, lengths.options()).unsqueeze(0) < lengths.unsqueeze(1)).unsqueeze(2).to(features.scalar_type());
+    const torch::Tensor valid = validFrameMask(lengths, frames, features.scalar_type());
     const double elements = valid.sum().item<double>() * config_.motionDim;
     const auto recon = [&](const torch::Tensor& z) {
         return (torch::smooth_l1_loss(decode(z, lengths, frames), target, at::Reduction::None) * valid).sum() / elements;

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "engine/data/Clip.h"
+#include "engine/model/ConvBlocks.h"
 #include "engine/util/Error.h"
 
 namespace momask::train {
@@ -22,8 +23,7 @@ BatcherOptions windowOptions(const model::RootRefinerConfig& config, const Train
 
 // [B, T, 1] float mask of the valid frames.
 torch::Tensor validFrames(const MotionBatch& batch) {
-    const int64_t frames = batch.features.size(1);
-    return (torch::arange(frames).unsqueeze(0) < batch.lengths.unsqueeze(1)).unsqueeze(2).to(torch::kFloat32);
+    return model::validFrameMask(batch.lengths, batch.features.size(1), torch::kFloat32);
 }
 
 // SmoothL1 (beta 1) mean over valid frames and the two velocity dims; prediction [B, T, 2].
