@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "TestData.h"
+#include "TinyStageOverrides.h"
 #include "TrainerTestData.h"
 #include "engine/data/DatasetCache.h"
 #include "engine/model/ModelDirectory.h"
@@ -19,9 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-const json kTraining = {{"steps", 2},     {"batch_size", 4},     {"min_frames", 64}, {"warmup_steps", 1},
-                        {"log_every", 1}, {"validate_every", 2}, {"validation_batches", 1}};
 
 class FineTune : public testing::Test {
 protected:
@@ -47,13 +45,9 @@ protected:
         r.model = base;
         r.threads = 2;
         r.console = nullptr;
-        r.overrides = {{"training", kTraining},
-                       {"tokenizer", {{"width", 32}, {"codeDim", 16}, {"codebookSize", 32}, {"attentionHeads", 2}, {"maxFrames", 64}}},
-                       {"text_tokenizer", {{"vocab_size", 60}}}};
+        r.overrides = test::tinyTokenizerStage();
         runStage(Stage::Tokenizer, r);
-        r.overrides = {{"training", kTraining},
-                       {"transformer", {{"model_dim", 32}, {"layers", 1}, {"heads", 2}, {"feed_forward_dim", 64}, {"token_embedding_dim", 16}}},
-                       {"text_encoder", {{"t5", {{"d_model", 24}, {"d_kv", 8}, {"num_heads", 3}, {"d_ff", 48}, {"num_layers", 1}}}}}};
+        r.overrides = test::tinyTransformerStage();
         runStage(Stage::Transformer, r);
     }
 

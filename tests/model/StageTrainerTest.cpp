@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "TestData.h"
+#include "TinyStageOverrides.h"
 #include "TrainerTestData.h"
 #include "engine/data/DatasetCache.h"
 #include "engine/model/ModelDirectory.h"
@@ -17,8 +18,7 @@ namespace {
 
 using nlohmann::json;
 
-const json kTraining = {{"steps", 2},           {"batch_size", 4},          {"min_frames", 64}, {"warmup_steps", 1},
-                        {"log_every", 1},       {"validate_every", 2},      {"validation_batches", 1}};
+const json kTraining = test::tinyStageTraining();
 
 class StageTrainer : public testing::Test {
 protected:
@@ -49,9 +49,7 @@ protected:
     std::filesystem::path dataDir, modelDir;
 };
 
-const json kTokenizer = {{"training", kTraining},
-                         {"tokenizer", {{"width", 32}, {"codeDim", 16}, {"codebookSize", 32}, {"attentionHeads", 2}, {"maxFrames", 64}}},
-                         {"text_tokenizer", {{"vocab_size", 60}}}};
+const json kTokenizer = test::tinyTokenizerStage();
 
 TEST_F(StageTrainer, TokenizerThenTransformerThenRefinerFillTheModelDirectory) {
     const StageReport tokenizer = runStage(Stage::Tokenizer, request(kTokenizer));
@@ -72,11 +70,7 @@ TEST_F(StageTrainer, TokenizerThenTransformerThenRefinerFillTheModelDirectory) {
     loaded->load(dir.file(model::ModelPart::MotionTokenizer));
     EXPECT_TRUE(loaded->quantizer()->initialised());
 
-    const json transformer = {{"training", kTraining},
-                              {"transformer", {{"model_dim", 32}, {"layers", 1}, {"heads", 2}, {"feed_forward_dim", 64},
-                                               {"token_embedding_dim", 16}}},
-                              {"text_encoder", {{"t5", {{"d_model", 24}, {"d_kv", 8}, {"num_heads", 3}, {"d_ff", 48}, {"num_layers", 1}}}}}};
-    const StageReport t = runStage(Stage::Transformer, request(transformer));
+    const StageReport t = runStage(Stage::Transformer, request(test::tinyTransformerStage()));
     EXPECT_EQ(t.result.step, 2);
     EXPECT_TRUE(dir.has(model::ModelPart::Transformer));
     EXPECT_TRUE(dir.has(model::ModelPart::TextEncoder));
