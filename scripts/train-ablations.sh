@@ -12,25 +12,8 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 work=$(realpath -m "${1:?usage: $0 WORK_DIR}")
 momask=${MOMASK:-"$root/build/app/momask"}
-default="$root/assets/models/default"
 source "$root/scripts/dataset-for-training.sh"
-
-# MODEL_DIR gets the default model's parts named by the remaining arguments, and the config sections
-# that go with them.
-seed_from_default() {
-    local dir=$1; shift
-    [ -f "$dir/config.json" ] && return
-    mkdir -p "$dir"
-    for f in stats.safetensors tokenizer.model refiner.safetensors "$@"; do cp "$default/$f" "$dir/"; done
-    local keep='format skeleton fps features refiner'
-    [[ " $* " == *" tokenizer.safetensors "* ]] && keep="$keep tokenizer"
-    python3 -c '
-import json, sys
-c = json.load(open(sys.argv[1])); keep = sys.argv[3].split()
-out = {k: c[k] for k in keep if k in c}
-out["training"] = {k: v for k, v in c.get("training", {}).items() if k in keep}
-json.dump(out, open(sys.argv[2], "w"), indent=2)' "$default/config.json" "$dir/config.json" "$keep"
-}
+source "$root/scripts/seed-from-default.sh"
 
 stage() {   # stage MODEL_DIR NAME STEPS CONFIG
     local resume=()

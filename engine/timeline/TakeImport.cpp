@@ -61,7 +61,7 @@ std::vector<fs::path> takesUnder(const fs::path& root) {
     if (!fs::is_directory(root)) throw Error(root.string() + ": not a folder of BVH takes");
     std::vector<fs::path> takes;
     for (const fs::directory_entry& e : fs::recursive_directory_iterator(root))
-        if (e.is_regular_file() && e.path().extension() == ".bvh") takes.push_back(fs::relative(e.path(), root));
+        if (e.is_regular_file() && e.path().extension() == ".bvh") takes.push_back(e.path().lexically_relative(root));
     std::sort(takes.begin(), takes.end());
     return takes;
 }

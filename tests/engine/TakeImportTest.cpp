@@ -68,6 +68,28 @@ TEST(TakeImport, RetargetsOtherSkeletonsKeepsOursAndWritesCaptionsOrLabels) {
     }
 }
 
+TEST(TakeImport, ALinkedTakeKeepsTheLinksPathAndSideFiles) {
+    const fs::path scratch = test::scratchDir(), src = scratch / "takes", out = scratch / "imported";
+    fs::create_directories(scratch / "archive");
+    fs::create_directories(src);
+    motion::writeBvh(test::wavingMotion(test::bandaiLikeCharacter(), 60, 30.0f), scratch / "archive" / "bow_01.bvh");
+    writeFileAtomically(scratch / "archive" / "bow_01.json", "{\"content\": 6}");   // another layout's labels
+    fs::create_symlink(scratch / "archive" / "bow_01.bvh", src / "bow_01.bvh");
+    writeFileAtomically(src / "bow_01.json", "{\"content\": \"bow\", \"style\": \"old\"}");
+
+    TakeImportOptions options;
+    options.source = src;
+    options.out = out;
+    const TakeImportReport report = importTakes(options, test::bandaiMannequin());
+
+    ASSERT_EQ(report.takes.size(), 1u) << (report.skipped.empty() ? "" : report.skipped[0].reason);
+    EXPECT_EQ(report.takes[0].path, "bow_01.bvh");
+    EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(out / "bow_01.bvh")));
+    EXPECT_EQ(data::readPlainLabels(out / "bow_01.json").style, "old");
+    EXPECT_EQ(std::distance(fs::directory_iterator(scratch / "archive"), fs::directory_iterator()), 2)
+        << "nothing is written beside the link's target";
+}
+
 TEST(TakeImport, ADescriptionsTableWithoutItsColumnsNamesTheFileAndLine) {
     const fs::path scratch = test::scratchDir();
     fs::create_directories(scratch / "takes");
