@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "engine/data/FilesUnder.h"
 #include "engine/data/PlainLayout.h"
 #include "engine/data/TextLines.h"
 #include "engine/motion/Bvh.h"
@@ -31,18 +32,14 @@ AnnotationSet AnnotationSet::open(const fs::path& root) {
     if (!fs::is_directory(root)) throw Error(root.string() + ": not a folder of takes");
     AnnotationSet set;
     set.root_ = root;
-    std::error_code error;
-    for (fs::recursive_directory_iterator it(root, error), end; it != end; it.increment(error)) {
-        if (error) throw Error(root.string() + ": cannot list the folder: " + error.message());
-        if (!it->is_regular_file() || it->path().extension() != ".bvh") continue;
+    for (const fs::path& relative : bvhTakesUnder(root)) {
         AnnotatedTake take;
-        take.relative = it->path().lexically_relative(root).generic_string();
+        take.relative = relative.generic_string();
         if (const fs::path txt = sideFile(root, take.relative, ".txt"); fs::exists(txt)) take.captions = readCaptionFile(txt);
         if (const fs::path json = sideFile(root, take.relative, ".json"); fs::exists(json)) take.labels = readPlainLabels(json);
         take.flagged = fs::exists(sideFile(root, take.relative, ".flagged"));
         set.takes_.push_back(std::move(take));
     }
-    std::sort(set.takes_.begin(), set.takes_.end(), [](const auto& a, const auto& b) { return a.relative < b.relative; });
     return set;
 }
 

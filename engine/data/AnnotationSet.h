@@ -30,7 +30,7 @@ struct AnnotatedTake {
 
 class AnnotationSet {
 public:
-    // Every X.bvh below `root` (sorted), with its side files. momask::Error naming the file for a
+    // Every take below `root` (FilesUnder.h), with its side files. momask::Error naming the file for a
     // folder that cannot be listed or a caption or label file that cannot be read.
     static AnnotationSet open(const std::filesystem::path& root);
 

@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "engine/data/FilesUnder.h"
 #include "engine/util/Error.h"
 
 namespace momask::data {
@@ -32,17 +33,7 @@ DatasetScan scanDataset(const fs::path& rootIn) {
     if (error || !fs::is_directory(root)) throw errorAt(rootIn.string(), 0, "dataset root is not a folder");
 
     std::map<fs::path, std::vector<fs::path>> filesByFolder;
-    fs::recursive_directory_iterator it(root, error), end;
-    if (error) throw errorAt(root.string(), 0, "cannot list folder: " + error.message());
-    for (; it != end; it.increment(error)) {
-        if (error) throw errorAt(root.string(), 0, "cannot list folder: " + error.message());
-        const std::string name = it->path().filename().string();
-        if (it->is_directory()) {
-            if (!name.empty() && name[0] == '.') it.disable_recursion_pending();
-        } else if (it->is_regular_file()) {
-            filesByFolder[it->path().parent_path()].push_back(it->path());
-        }
-    }
+    for (const fs::path& file : filesUnder(root)) filesByFolder[file.parent_path()].push_back(file);
 
     DatasetScan scan;
     const auto relative = [&](const fs::path& p) { return p.lexically_relative(root).generic_string(); };
@@ -62,8 +53,7 @@ DatasetScan scanDataset(const fs::path& rootIn) {
             addInput(folder.parent_path() / "cfg" / "style_label.txt");
         }
         for (const fs::path& file : files) {
-            const std::string extension = lower(file.extension().string());
-            if (extension == ".bvh") {
+            if (isBvhFile(file)) {
                 addInput(file);
                 TakeSource take;
                 take.bvh = file;
@@ -90,7 +80,7 @@ DatasetScan scanDataset(const fs::path& rootIn) {
                 }
                 if (!take.labelFile.empty()) addInput(take.labelFile);
                 scan.takes.push_back(std::move(take));
-            } else if (bandai && extension == ".json") {
+            } else if (bandai && lower(file.extension().string()) == ".json") {
                 fs::path bvh = file;
                 if (!present.count(bvh.replace_extension(".bvh"))) {
                     addInput(file);

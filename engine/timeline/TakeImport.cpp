@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/data/FilesUnder.h"
 #include "engine/data/PlainLayout.h"
 #include "engine/data/TextLines.h"
 #include "engine/motion/Bvh.h"
@@ -57,15 +58,6 @@ bool onOurSkeleton(const motion::Skeleton& s, const character::SkinnedMesh& ours
     return true;
 }
 
-std::vector<fs::path> takesUnder(const fs::path& root) {
-    if (!fs::is_directory(root)) throw Error(root.string() + ": not a folder of BVH takes");
-    std::vector<fs::path> takes;
-    for (const fs::directory_entry& e : fs::recursive_directory_iterator(root))
-        if (e.is_regular_file() && e.path().extension() == ".bvh") takes.push_back(e.path().lexically_relative(root));
-    std::sort(takes.begin(), takes.end());
-    return takes;
-}
-
 std::string joinLines(const std::vector<std::string>& lines) {
     std::string text;
     for (const std::string& line : lines) text += line + "\n";
@@ -75,9 +67,10 @@ std::string joinLines(const std::vector<std::string>& lines) {
 }  // namespace
 
 TakeImportReport importTakes(const TakeImportOptions& options, const character::SkinnedMesh& ourCharacter) {
+    if (!fs::is_directory(options.source)) throw Error(options.source.string() + ": not a folder of BVH takes");
     const std::map<std::string, std::string> descriptions = readDescriptions(options.descriptions);
     TakeImportReport report;
-    for (const fs::path& relative : takesUnder(options.source)) {
+    for (const fs::path& relative : data::bvhTakesUnder(options.source)) {
         const fs::path in = options.source / relative, out = options.out / relative;
         try {
             const motion::Motion take = motion::readBvh(in);

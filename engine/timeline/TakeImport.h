@@ -2,8 +2,8 @@
 // Imports a folder of a user's BVH takes into the plain dataset layout (PlainLayout.h) on our model
 // skeleton, ready for `momask finetune --data OUT` and for the annotation panel
 // (`momask dataset import SRC --out OUT`):
-//   every SRC/**/X.bvh becomes OUT/X.bvh (same relative path; a linked take keeps the link's path and
-//   its side files are the ones beside the link) at `fps`: a take already on our
+//   every take below SRC (FilesUnder.h) becomes OUT/X.bvh (same relative path; a linked take keeps
+//   the link's path and its side files are the ones beside the link) at `fps`: a take already on our
 //   skeleton (the same joint names and parents as our character) is only resampled; any other is
 //   retargeted (Retarget.h: joint roles by name, rest pose and proportions; its limits apply);
 //   captions: SRC/X.txt when present, else the take's row of `descriptions` (a tab-separated file
