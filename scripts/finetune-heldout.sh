@@ -13,6 +13,7 @@
 #      evaluator's scores of generated motions.
 #   [HOLD_OUT="bow guide"] scripts/finetune-heldout.sh WORK_DIR    (about an hour on 2 CPU cores;
 #   re-running skips the data and base parts that are done, and resumes a base run that was killed)
+# Another HOLD_OUT needs a fresh WORK_DIR (or WORK/ds-heldout and WORK/heldout-base removed).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 work=$(realpath -m "${1:?usage: $0 WORK_DIR}")
