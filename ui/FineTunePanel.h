@@ -27,8 +27,10 @@ public:
     const std::optional<train::FineTuneReport>& report() const { return report_; }
 
     char data[1024] = {}, out[1024] = {}, replay[1024] = {}, evaluator[1024] = {};
-    int steps = 200;
-    float minutes = 15.0f, replayShare = 0.5f;
+    // Start with the defaults of `momask finetune` (FineTuneRequest).
+    int steps = static_cast<int>(train::FineTuneRequest{}.steps);
+    float minutes = static_cast<float>(train::FineTuneRequest{}.minutes);
+    float replayShare = static_cast<float>(train::FineTuneRequest{}.replayShare);
 
 private:
     void poll();

@@ -1,7 +1,6 @@
 #include "engine/data/DatasetScan.h"
 
 #include <algorithm>
-#include <cctype>
 #include <map>
 #include <set>
 
@@ -13,11 +12,6 @@ namespace momask::data {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string lower(std::string text) {
-    for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return text;
-}
 
 bool isBandaiDataFolder(const fs::path& folder) {
     const fs::path cfg = folder.parent_path() / "cfg";
@@ -80,7 +74,7 @@ DatasetScan scanDataset(const fs::path& rootIn) {
                 }
                 if (!take.labelFile.empty()) addInput(take.labelFile);
                 scan.takes.push_back(std::move(take));
-            } else if (bandai && lower(file.extension().string()) == ".json") {
+            } else if (bandai && hasExtension(file, ".json")) {
                 fs::path bvh = file;
                 if (!present.count(bvh.replace_extension(".bvh"))) {
                     addInput(file);

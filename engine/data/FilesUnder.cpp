@@ -26,17 +26,19 @@ std::vector<fs::path> filesUnder(const fs::path& root) {
     return files;
 }
 
-bool isBvhFile(const fs::path& file) {
-    std::string extension = file.extension().string();
-    for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return extension == ".bvh";
+bool hasExtension(const fs::path& file, const std::string& extension) {
+    const std::string own = file.extension().string();
+    return std::equal(own.begin(), own.end(), extension.begin(), extension.end(), [](char a, char b) {
+        return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
+    });
 }
+
+bool isBvhFile(const fs::path& file) { return hasExtension(file, ".bvh"); }
 
 std::vector<fs::path> bvhTakesUnder(const fs::path& root) {
     std::vector<fs::path> takes;
     for (const fs::path& file : filesUnder(root))
-        if (isBvhFile(file)) takes.push_back(file.lexically_relative(root));
-    std::sort(takes.begin(), takes.end());
+        if (isBvhFile(file)) takes.push_back(file.lexically_relative(root));   // still sorted: one prefix
     return takes;
 }
 

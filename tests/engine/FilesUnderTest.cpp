@@ -27,6 +27,8 @@ TEST(FilesUnder, ListsTakesInAnyCaseFollowsLinksAndSkipsDotFolders) {
     EXPECT_EQ(filesUnder(root).size(), 5u);
     EXPECT_TRUE(isBvhFile("x.Bvh"));
     EXPECT_FALSE(isBvhFile("x.bvh.txt"));
+    EXPECT_TRUE(hasExtension("labels.JSON", ".json"));
+    EXPECT_FALSE(hasExtension("labels.json", ".jso"));
 }
 
 TEST(FilesUnder, AFolderThatCannotBeListedIsNamed) {
