@@ -1,7 +1,10 @@
-// momask eval prompts CHECKS.json [--model DIR] [--samples N] [--seed S] [--steps K] [--cfg G]
-//                                 [--report OUT.md] [--bvh DIR]
+// momask eval prompts CHECKS.json [--model DIR] [--samples N] [--seed S] [--steps K] [--cfg G] [--no-refine]
+//                                 [--report OUT.md] [--json OUT.json] [--bvh DIR]
 //   Generates every prompt of a check file (engine/eval/PromptCheck.h) N times and measures whether
-//   each motion does what the prompt says; prints the verdicts and writes a Markdown report.
+//   each motion does what the prompt says; prints the verdicts (every failing criterion with its
+//   measured value) and a table per category, and writes a Markdown report and/or the per-sample
+//   verdicts and facts as JSON. --no-refine skips the model's root refiner (the raw transformer +
+//   tokenizer output).
 // momask eval tokenizer --data DATASET [--model DIR] [--split test|val|train]
 //   Reconstruction error of the model's motion tokenizer on a split, per prefix of its scales
 //   (engine/train/ReconstructionEvaluation.h).
@@ -12,6 +15,7 @@
 #include <sstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
 #include <torch/torch.h>
 
 #include "app/cli/Command.h"
@@ -31,8 +35,9 @@ namespace {
 namespace fs = std::filesystem;
 
 struct EvalPromptsArgs {
-    std::string checks, model, report, bvhDir;
+    std::string checks, model, report, json, bvhDir;
     int samples = 3, threads = 0;
+    bool noRefine = false;
     generate::DecodeOptions decoding;
 };
 
@@ -40,6 +45,29 @@ std::string expectationText(const eval::CheckVerdict& verdict) {
     std::string text;
     for (const eval::CriterionResult& c : verdict.criteria) text += (text.empty() ? "" : ", ") + c.name + " " + c.expected;
     return text;
+}
+
+nlohmann::json factsJson(const data::MotionFacts& f) {
+    return {{"path_m", f.pathLengthCm / 100.0},
+            {"net_displacement_m", f.netDisplacementCm / 100.0},
+            {"direction", data::directionName(f.displacementDirection)},
+            {"mean_speed_mps", f.meanSpeedMetersPerSecond()},
+            {"locomotes", f.locomotes},
+            {"stepping", f.stepping},
+            {"running", f.running},
+            {"steps", f.stepCount},
+            {"contact_steps", f.contactStepCount},
+            {"alternating_contact_steps", f.alternatingContactSteps},
+            {"cadence_steps_per_min", f.contactCadenceStepsPerMinute},
+            {"foot_skate_cm_s", f.footSkateCmPerSecond},
+            {"flight_fraction", f.flightFraction},
+            {"heading_change_deg", f.headingChangeDegrees},
+            {"turn", data::directionName(f.turn)},
+            {"left_hand_above_shoulder", f.leftHand.aboveShoulder},
+            {"right_hand_above_shoulder", f.rightHand.aboveShoulder},
+            {"left_hand_waves", f.leftHand.waves},
+            {"right_hand_waves", f.rightHand.waves},
+            {"peak_forward_lean_deg", f.peakForwardLeanDegrees}};
 }
 
 void runPrompts(const EvalPromptsArgs& a) {
@@ -54,6 +82,10 @@ void runPrompts(const EvalPromptsArgs& a) {
     md << "| # | prompt | s | expected | obeyed | measured (first failing criterion, or sample 1) |\n"
        << "|---|---|---|---|---|---|\n";
     int obeyedMotions = 0, fullPrompts = 0, motions = 0;
+    bool refined = false;
+    eval::CategoryTallies tallies;
+    nlohmann::json jsonChecks = nlohmann::json::array();
+    const data::MotionFactsConfig factsConfig;
     for (size_t i = 0; i < checks.size(); ++i) {
         const eval::PromptCheck& check = checks[i];
         generate::GenerationRequest request;
@@ -61,12 +93,20 @@ void runPrompts(const EvalPromptsArgs& a) {
         request.seconds = check.seconds;
         request.options.decoding = a.decoding;
         request.options.samplesPerPrompt = a.samples;
+        request.options.refine = !a.noRefine;
         const generate::GenerationResult result = generator.generate(request);
+        refined = refined || result.refined;
+        nlohmann::json jsonSamples = nlohmann::json::array();
 
         int obeyed = 0;
         std::string measured, expected, failures;
         for (const generate::GeneratedMotion& g : result.motions) {
-            const eval::CheckVerdict verdict = eval::checkMotion(data::analyseMotion(g.motion), check.expect);
+            const data::MotionFacts facts = data::analyseMotion(g.motion, factsConfig);
+            const eval::CheckVerdict verdict = eval::checkMotion(facts, check.expect, factsConfig);
+            nlohmann::json criteria = nlohmann::json::array();
+            for (const eval::CriterionResult& c : verdict.criteria)
+                criteria.push_back({{"name", c.name}, {"expected", c.expected}, {"measured", c.measured}, {"pass", c.pass}});
+            jsonSamples.push_back({{"sample", g.sample + 1}, {"pass", verdict.pass()}, {"criteria", criteria}, {"facts", factsJson(facts)}});
             expected = expectationText(verdict);
             obeyed += verdict.pass();
             for (const eval::CriterionResult& c : verdict.criteria) {
@@ -82,26 +122,60 @@ void runPrompts(const EvalPromptsArgs& a) {
             if (!a.bvhDir.empty())
                 motion::writeBvh(g.motion, fs::path(a.bvhDir) / ("prompt" + std::to_string(i + 1) + "_" + std::to_string(g.sample + 1) + ".bvh"));
         }
-        std::printf("%2zu  %d/%d obey  \"%s\" (%s)\n", i + 1, obeyed, a.samples, check.prompt.c_str(), expected.c_str());
+        std::printf("%2zu  %d/%d obey  \"%s\" (%s)%s\n", i + 1, obeyed, a.samples, check.prompt.c_str(), expected.c_str(),
+                    check.category.empty() ? "" : ("  [" + check.category + "]").c_str());
         std::fputs(failures.c_str(), stdout);
         std::fflush(stdout);
         obeyedMotions += obeyed;
         motions += a.samples;
         fullPrompts += obeyed == a.samples;
+        tallies.add(check.category, a.samples, obeyed);
         md << "| " << i + 1 << " | " << check.prompt << " | " << check.seconds << " | " << expected << " | " << obeyed << "/"
            << a.samples << " | " << measured << " |\n";
+        jsonChecks.push_back({{"index", i + 1},
+                              {"prompt", check.prompt},
+                              {"seconds", check.seconds},
+                              {"category", check.category},
+                              {"expected", expected},
+                              {"obeyed", obeyed},
+                              {"samples", jsonSamples}});
     }
     char summary[256];
     std::snprintf(summary, sizeof summary, "%d of %d motions obey their prompt (%.0f %%); %d of %zu prompts obeyed by every sample",
                   obeyedMotions, motions, 100.0 * obeyedMotions / motions, fullPrompts, checks.size());
-    std::printf("%s\n", summary);
+    const std::string categories = tallies.table();
+    std::printf("\n%s\n%s\n", categories.c_str(), summary);
     if (!a.report.empty()) {
         std::ostringstream doc;
         doc << "Model `" << modelDir.string() << "`, " << a.samples << " samples per prompt, " << a.decoding.steps
-            << " steps, guidance " << a.decoding.guidanceScale << ", seed " << a.decoding.seed << ".\n\n"
-            << md.str() << "\n" << summary << ".\n";
+            << " steps, guidance " << a.decoding.guidanceScale << ", seed " << a.decoding.seed
+            << (refined ? ", root refiner applied" : ", no root refiner") << ".\n\n"
+            << md.str() << "\n" << categories << "\n" << summary << ".\n";
         writeFileAtomically(a.report, doc.str());
         std::printf("wrote %s\n", a.report.c_str());
+    }
+    if (!a.json.empty()) {
+        nlohmann::json byCategory = nlohmann::json::array();
+        for (const eval::CategoryTally& t : tallies.tallies())
+            byCategory.push_back({{"category", t.category},
+                                  {"prompts", t.prompts},
+                                  {"motions", t.motions},
+                                  {"obeyed", t.obeyed},
+                                  {"prompts_fully_obeyed", t.promptsFullyObeyed}});
+        const nlohmann::json doc = {{"checks_file", a.checks},
+                                    {"model", modelDir.string()},
+                                    {"samples", a.samples},
+                                    {"steps", a.decoding.steps},
+                                    {"guidance", a.decoding.guidanceScale},
+                                    {"seed", a.decoding.seed},
+                                    {"refined", refined},
+                                    {"motions", motions},
+                                    {"obeyed", obeyedMotions},
+                                    {"prompts_fully_obeyed", fullPrompts},
+                                    {"categories", byCategory},
+                                    {"checks", jsonChecks}};
+        writeFileAtomically(a.json, doc.dump(1) + "\n");
+        std::printf("wrote %s\n", a.json.c_str());
     }
 }
 
@@ -139,7 +213,7 @@ void addEvalCommands(CLI::App& app) {
     group->require_subcommand(1);
     static EvalPromptsArgs a;
     CLI::App* cmd = group->add_subcommand("prompts", "Generate the prompts of a check file and measure whether each motion obeys");
-    cmd->add_option("checks", a.checks, "JSON array of {prompt, seconds, expect} (see engine/eval/PromptCheck.h)")
+    cmd->add_option("checks", a.checks, "JSON array of {prompt, seconds, category, expect} (see engine/eval/PromptCheck.h)")
         ->required()
         ->check(CLI::ExistingFile);
     cmd->add_option("--model", a.model, "model directory (default: the shipped assets/models/default)");
@@ -148,7 +222,9 @@ void addEvalCommands(CLI::App& app) {
     cmd->add_option("--steps", a.decoding.steps, "decoding steps L")->check(CLI::Range(1, 1000));
     cmd->add_option("--cfg", a.decoding.guidanceScale, "classifier-free guidance scale");
     cmd->add_option("--threads", a.threads, "CPU threads (default: torch's)")->check(CLI::PositiveNumber);
+    cmd->add_flag("--no-refine", a.noRefine, "skip the model's root refiner (judge the raw model)");
     cmd->add_option("--report", a.report, "write the verdicts as a Markdown table here");
+    cmd->add_option("--json", a.json, "write every sample's verdict and measured facts as JSON here");
     cmd->add_option("--bvh", a.bvhDir, "also write every motion here as promptI_S.bvh");
     cmd->callback([] { runPrompts(a); });
 
@@ -161,6 +237,7 @@ void addEvalCommands(CLI::App& app) {
     tok->callback([] { runTokenizer(t); });
 
     addEvalBenchmarkCommand(*group);
+    addEvalTextUsageCommand(*group);
 }
 
 }  // namespace momask::cli

@@ -340,21 +340,29 @@ void analysePosture(const Context& c, const BodyJoints& b, float legLength, Moti
     f.crouch = timeSpan(longest(spans), c.fps);
 }
 
+float percentile(std::vector<float> x, float fraction) {
+    if (x.empty()) return 0.0f;
+    const size_t k = std::min(x.size() - 1, static_cast<size_t>(fraction * static_cast<float>(x.size())));
+    std::nth_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(k), x.end());
+    return x[k];
+}
+
 void analyseSteps(const Context& c, const BodyJoints& b, MotionFacts& f) {
     const MotionFactsConfig& k = c.config;
     Frames steps;
+    std::vector<float> speed[2];
     for (int side = 0; side < 2; ++side) {
         const Track& foot = c.tracks[b.foot[side]];
-        std::vector<float> speed(c.frames);
+        speed[side].resize(c.frames);
         for (int t = 0; t < c.frames; ++t) {
             const int a = std::max(0, t - 1), z = std::min(c.frames - 1, t + 1);
-            speed[t] = glm::length(horizontal(foot[z] - foot[a])) * c.fps / static_cast<float>(z - a);
+            speed[side][t] = glm::length(horizontal(foot[z] - foot[a])) * c.fps / static_cast<float>(z - a);
         }
-        speed = movingAverage(speed, c.framesFor(0.1f));
+        speed[side] = movingAverage(speed[side], c.framesFor(0.1f));
         bool swinging = false;
         for (int t = 0; t < c.frames; ++t) {
-            if (!swinging && speed[t] > k.footSwingCmPerSecond * c.scale) swinging = true;
-            if (swinging && speed[t] < k.footPlantCmPerSecond * c.scale) {
+            if (!swinging && speed[side][t] > k.footSwingCmPerSecond * c.scale) swinging = true;
+            if (swinging && speed[side][t] < k.footPlantCmPerSecond * c.scale) {
                 swinging = false;
                 steps.push_back(t);
             }
@@ -364,6 +372,65 @@ void analyseSteps(const Context& c, const BodyJoints& b, MotionFacts& f) {
     f.stepCount = static_cast<int>(steps.size());
     if (f.stepCount >= 3 && steps.back() > steps.front())
         f.cadenceStepsPerMinute = 60.0f * (f.stepCount - 1) * c.fps / static_cast<float>(steps.back() - steps.front());
+
+    // Foot contact, skate and the steps counted by landings.
+    std::vector<float> lower(c.frames);
+    for (int t = 0; t < c.frames; ++t) lower[t] = std::min(c.tracks[b.foot[0]][t].y, c.tracks[b.foot[1]][t].y);
+    const float contactY = percentile(lower, 0.05f) + k.contactHeightCm * c.scale;
+    std::vector<bool> contact[2];
+    std::vector<std::pair<int, int>> landings;   // (frame, side)
+    for (int side = 0; side < 2; ++side) {
+        const Track& foot = c.tracks[b.foot[side]];
+        contact[side].resize(c.frames);
+        std::vector<float> contactSpeeds;
+        for (int t = 0; t < c.frames; ++t) {
+            if (!(contact[side][t] = foot[t].y <= contactY)) continue;
+            // The slower of the one-frame speeds before and after: a landing or lift-off frame is not skate.
+            float v = 1e30f;
+            if (t > 0) v = std::min(v, glm::length(horizontal(foot[t] - foot[t - 1])));
+            if (t + 1 < c.frames) v = std::min(v, glm::length(horizontal(foot[t + 1] - foot[t])));
+            contactSpeeds.push_back(v * c.fps);
+        }
+        f.contactFraction[side] = static_cast<float>(contactSpeeds.size()) / static_cast<float>(c.frames);
+        f.footSkateCmPerSecond = std::max(f.footSkateCmPerSecond, median(contactSpeeds));
+        int lastContact = -1;   // the last contact frame before the current flight (-1: none yet)
+        int liftOff = 0;        // first frame of the current flight
+        for (int t = 0; t < c.frames; ++t) {
+            if (!contact[side][t]) {
+                if (t == 0 || contact[side][t - 1]) liftOff = t;
+                continue;
+            }
+            if (t > 0 && !contact[side][t - 1]) {
+                const glm::vec3 from = foot[lastContact >= 0 ? lastContact : 0];
+                if (t - liftOff >= c.framesFor(k.minFlightSeconds) &&
+                    glm::length(horizontal(foot[t] - from)) >= k.minStepLengthCm * c.scale)
+                    landings.emplace_back(t, side);
+            }
+            lastContact = t;
+        }
+    }
+    std::sort(landings.begin(), landings.end());
+    f.contactStepCount = static_cast<int>(landings.size());
+    for (size_t i = 0; i < landings.size(); ++i) f.alternatingContactSteps += i == 0 || landings[i].second != landings[i - 1].second;
+    if (f.contactStepCount >= 3 && landings.back().first > landings.front().first)
+        f.contactCadenceStepsPerMinute = 60.0f * (f.contactStepCount - 1) * c.fps /
+                                         static_cast<float>(landings.back().first - landings.front().first);
+    int movingFrames = 0, flightFrames = 0;
+    const int first = static_cast<int>(std::lround(f.moving.start * c.fps)), last = static_cast<int>(std::lround(f.moving.end * c.fps));
+    if (f.movingSeconds > 0.0f)
+        for (int t = first; t <= std::min(last, c.frames - 1); ++t) {
+            ++movingFrames;
+            flightFrames += !contact[0][t] && !contact[1][t];
+        }
+    f.flightFraction = movingFrames > 0 ? static_cast<float>(flightFrames) / static_cast<float>(movingFrames) : 0.0f;
+
+    f.footSkateLimitCmPerSecond = std::max(k.maxFootSkateCmPerSecond * c.scale, k.maxFootSkateSpeedRatio * f.meanSpeedCmPerSecond);
+    f.stepping = f.locomotes && f.alternatingContactSteps >= k.minSteps &&
+                 f.contactCadenceStepsPerMinute >= k.minCadenceStepsPerMinute &&
+                 f.contactCadenceStepsPerMinute <= k.maxCadenceStepsPerMinute &&
+                 f.footSkateCmPerSecond <= f.footSkateLimitCmPerSecond;
+    f.running = f.stepping && f.meanSpeedCmPerSecond >= k.runSpeedCmPerSecond * c.scale &&
+                f.contactCadenceStepsPerMinute >= k.runCadenceStepsPerMinute && f.flightFraction >= k.minRunFlightFraction;
 }
 
 }  // namespace

@@ -55,6 +55,22 @@ struct MotionFactsConfig {
     float minCrouchSeconds = 0.3f;          // ... for at least this long
     float footSwingCmPerSecond = 60.0f;     // a foot swings above this ground speed ...
     float footPlantCmPerSecond = 25.0f;     // ... and is planted again below this: one step
+    // Stepping (a person's judgement of walking or running, not the root's travel alone):
+    float contactHeightCm = 3.0f;           // a foot is in contact while its ankle is at most this above the floor
+                                            // (floor = 5th percentile over frames of the lower ankle's height)
+    float minFlightSeconds = 0.1f;          // a contact step: a foot lands after at least this long off the floor ...
+    float minStepLengthCm = 15.0f;          // ... having moved at least this far (horizontally) since it lifted off
+    int minSteps = 3;                       // stepping: at least this many alternating contact steps ...
+    float minCadenceStepsPerMinute = 60.0f; // ... at a cadence in [min, max] (human walks ~90-130, runs ~150-200) ...
+    float maxCadenceStepsPerMinute = 240.0f;
+    float maxFootSkateCmPerSecond = 20.0f;  // ... and foot skate at most this or ...
+    float maxFootSkateSpeedRatio = 0.25f;   // ... this share of the mean ground speed, whichever is larger (a glide
+                                            // skates at the body's speed, ratio ~1; Bandai walks <= 0.19, runs <= 0.21:
+                                            // at 30 fps a sprint's 2-3 frame stance reads as some skate)
+    float runSpeedCmPerSecond = 180.0f;     // running: stepping, mean speed at least this ...
+    float runCadenceStepsPerMinute = 120.0f;// ... contact cadence at least this ...
+    float minRunFlightFraction = 0.05f;     // ... and flightFraction at least this (a brisk walk has no flight; Bandai
+                                            // runs at >= 1.8 m/s have >= 0.08)
 };
 
 // Eight sectors of a direction relative to the initial facing, 45 degrees wide, centred on
@@ -128,6 +144,27 @@ struct MotionFacts {
     // Stepping: a step = one foot going from swinging to planted (ground speeds, thresholds above).
     int stepCount = 0;
     float cadenceStepsPerMinute = 0.0f;  // (steps - 1) / (last step - first step) * 60; 0 with fewer than 3 steps
+    // Foot contact: a foot is in contact while its ankle is within contactHeightCm of the floor. The steps above
+    // lose the short stances of a sprint; these count landings instead.
+    float contactFraction[2] = {0, 0};   // [0] left, [1] right: share of frames in contact
+    int contactStepCount = 0;            // landings: a foot enters contact after >= minFlightSeconds off the floor,
+                                         // >= minStepLengthCm from where it lifted off (stamping in place is no step)
+    int alternatingContactSteps = 0;     // landings (in time order) by the other foot than the landing before; the
+                                         // first counts
+    float contactCadenceStepsPerMinute = 0.0f;   // (landings - 1) / (last - first landing) * 60; 0 with fewer than 3
+    float footSkateCmPerSecond = 0.0f;   // per foot the median over its contact frames of its horizontal speed (the
+                                         // slower of the one-frame speeds before and after the frame, so landing and
+                                         // lift-off frames do not count), the larger of the two feet; 0 for a foot
+                                         // never in contact. A planted foot is near 0; a glide's feet move at the
+                                         // body's speed
+    float flightFraction = 0.0f;         // share of the moving frames with neither foot in contact
+    // Decisions:
+    bool stepping = false;               // locomotes, alternatingContactSteps >= minSteps, contact cadence within
+                                         // [minCadence, maxCadence] and footSkateCmPerSecond <= footSkateLimitCmPerSecond
+    float footSkateLimitCmPerSecond = 0.0f;   // max(maxFootSkateCmPerSecond * bodyScale,
+                                              //     maxFootSkateSpeedRatio * meanSpeedCmPerSecond)
+    bool running = false;                // stepping, meanSpeedCmPerSecond >= runSpeedCmPerSecond, contact cadence
+                                         // >= runCadenceStepsPerMinute and flightFraction >= minRunFlightFraction
 };
 
 // Throws momask::Error for a motion with fewer than 2 frames or fps <= 0, or without the joints above.

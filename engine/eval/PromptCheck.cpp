@@ -1,5 +1,6 @@
 #include "engine/eval/PromptCheck.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -51,6 +52,16 @@ PromptExpectation parseExpectation(const nlohmann::json& json, const std::string
     model::JsonFields fields(json, where);
     PromptExpectation e;
     e.moves = optional<bool>(fields, "moves");
+    if (fields.has("gait")) {
+        const std::string gait = fields.get<std::string>("gait");
+        if (gait == "walk") e.gait = Gait::Walk;
+        else if (gait == "run") e.gait = Gait::Run;
+        else throw fields.error("gait", "expected walk or run, got '" + gait + "'");
+    }
+    e.minCadence = optional<float>(fields, "min_cadence");
+    e.maxCadence = optional<float>(fields, "max_cadence");
+    if (e.minCadence && e.maxCadence && *e.minCadence > *e.maxCadence)
+        throw fields.error("max_cadence", "below min_cadence");
     if (fields.has("direction")) e.direction = directionFromName(fields, "direction", false);
     if (fields.has("turn")) {
         e.turn = directionFromName(fields, "turn", true);
@@ -62,6 +73,8 @@ PromptExpectation parseExpectation(const nlohmann::json& json, const std::string
     if (fields.has("hand_up")) e.handUp = sideFromName(fields, "hand_up");
     if (fields.has("waves")) e.waves = sideFromName(fields, "waves");
     e.minBowDegrees = optional<float>(fields, "min_bow_deg");
+    if (e.minSpeedMetersPerSecond && e.maxSpeedMetersPerSecond && *e.minSpeedMetersPerSecond > *e.maxSpeedMetersPerSecond)
+        throw fields.error("max_speed_mps", "below min_speed_mps");
     fields.rejectUnknown();
     return e;
 }
@@ -90,6 +103,8 @@ Side sideOf(bool left, bool right) {
 }
 
 }  // namespace
+
+std::string gaitName(Gait gait) { return gait == Gait::Run ? "run" : "walk"; }
 
 std::string sideName(Side side) {
     switch (side) {
@@ -125,6 +140,10 @@ std::vector<PromptCheck> parsePromptChecks(const std::string& jsonText, const st
         check.seconds = fields.get<float>("seconds");
         if (!(check.seconds > 0.0f) || !std::isfinite(check.seconds))
             throw fields.error("seconds", "must be a positive number of seconds");
+        if (fields.has("category")) {
+            check.category = fields.get<std::string>("category");
+            if (check.category.empty()) throw fields.error("category", "empty");
+        }
         check.expect = parseExpectation(fields.get<nlohmann::json>("expect"), where + ": expect");
         fields.rejectUnknown();
         checks.push_back(std::move(check));
@@ -136,14 +155,52 @@ std::vector<PromptCheck> readPromptChecks(const std::filesystem::path& path) {
     return parsePromptChecks(readFileBytes(path), path.string());
 }
 
-CheckVerdict checkMotion(const data::MotionFacts& facts, const PromptExpectation& expect) {
+CheckVerdict checkMotion(const data::MotionFacts& facts, const PromptExpectation& expect, const data::MotionFactsConfig& k) {
     CheckVerdict verdict;
     auto add = [&](std::string name, std::string expected, std::string measured, bool pass) {
         verdict.criteria.push_back({std::move(name), std::move(expected), std::move(measured), pass});
     };
-    if (expect.moves)
-        add("moves", *expect.moves ? "yes" : "no",
-            (facts.locomotes ? "yes (" : "no (") + format("%.1f m path)", facts.pathLengthCm / 100.0), facts.locomotes == *expect.moves);
+    const float scale = facts.bodyScale;
+    // Every number of the stepping decision, the failing ones marked with the bound they miss.
+    auto steppingDetail = [&] {
+        std::string d = format("%.1f m path", facts.pathLengthCm / 100.0);
+        if (!facts.locomotes) d += " (no locomotion)";
+        d += format("; %.0f alternating steps", facts.alternatingContactSteps);
+        if (facts.alternatingContactSteps < k.minSteps) d += format(" < %.0f", k.minSteps);
+        d += format("; cadence %.0f/min", facts.contactCadenceStepsPerMinute);
+        if (facts.contactCadenceStepsPerMinute < k.minCadenceStepsPerMinute) d += format(" < %.0f", k.minCadenceStepsPerMinute);
+        if (facts.contactCadenceStepsPerMinute > k.maxCadenceStepsPerMinute) d += format(" > %.0f", k.maxCadenceStepsPerMinute);
+        d += format("; foot skate %.0f cm/s", facts.footSkateCmPerSecond);
+        if (facts.footSkateCmPerSecond > facts.footSkateLimitCmPerSecond) d += format(" > %.0f", facts.footSkateLimitCmPerSecond);
+        return d;
+    };
+    if (expect.moves) {
+        if (*expect.moves)
+            add("moves", "yes", std::string(facts.stepping ? "yes (" : "no (") + steppingDetail() + ")", facts.stepping);
+        else
+            add("moves", "no",
+                (facts.locomotes ? "yes (" : "no (") + format("%.1f m path", facts.pathLengthCm / 100.0) +
+                    format(", moving %.1f s)", facts.movingSeconds),
+                !facts.locomotes);
+    }
+    if (expect.gait) {
+        const bool pass = *expect.gait == Gait::Run ? facts.running : facts.stepping && !facts.running;
+        std::string measured = facts.running ? "run" : facts.stepping ? "walk" : "no stepping";
+        measured += format(" (%.2f m/s", facts.meanSpeedMetersPerSecond());
+        if (*expect.gait == Gait::Run && facts.meanSpeedCmPerSecond < k.runSpeedCmPerSecond * scale)
+            measured += format(" < %.2f", k.runSpeedCmPerSecond * scale / 100.0);
+        measured += format(", cadence %.0f/min", facts.contactCadenceStepsPerMinute);
+        if (*expect.gait == Gait::Run && facts.contactCadenceStepsPerMinute < k.runCadenceStepsPerMinute)
+            measured += format(" < %.0f", k.runCadenceStepsPerMinute);
+        if (!facts.stepping) measured += "; " + steppingDetail();
+        add("gait", gaitName(*expect.gait), measured + ")", pass);
+    }
+    if (expect.minCadence)
+        add("min_cadence", format(">= %.0f steps/min", *expect.minCadence), format("%.0f steps/min", facts.contactCadenceStepsPerMinute),
+            facts.contactCadenceStepsPerMinute >= *expect.minCadence);
+    if (expect.maxCadence)
+        add("max_cadence", format("<= %.0f steps/min", *expect.maxCadence), format("%.0f steps/min", facts.contactCadenceStepsPerMinute),
+            facts.contactCadenceStepsPerMinute <= *expect.maxCadence);
     if (expect.direction)
         add("direction", data::directionName(*expect.direction),
             data::directionName(facts.displacementDirection) + format(" (%.1f m)", facts.netDisplacementCm / 100.0),
@@ -176,6 +233,34 @@ CheckVerdict checkMotion(const data::MotionFacts& facts, const PromptExpectation
         add("min_bow_deg", format(">= %.0f deg", *expect.minBowDegrees), format("%.0f deg", facts.peakForwardLeanDegrees),
             facts.peakForwardLeanDegrees >= *expect.minBowDegrees);
     return verdict;
+}
+
+void CategoryTallies::add(const std::string& category, int motions, int obeyed) {
+    const std::string name = category.empty() ? "(none)" : category;
+    auto it = std::find_if(tallies_.begin(), tallies_.end(), [&](const CategoryTally& t) { return t.category == name; });
+    if (it == tallies_.end()) it = tallies_.insert(tallies_.end(), CategoryTally{name});
+    it->prompts += 1;
+    it->motions += motions;
+    it->obeyed += obeyed;
+    it->promptsFullyObeyed += obeyed == motions;
+}
+
+std::string CategoryTallies::table() const {
+    std::string t = "| category | prompts | motions obey | % | prompts obeyed by every sample |\n|---|---|---|---|---|\n";
+    int prompts = 0, motions = 0, obeyed = 0, full = 0;
+    auto row = [&](const std::string& name, int p, int m, int o, int f) {
+        t += "| " + name + " | " + std::to_string(p) + " | " + std::to_string(o) + "/" + std::to_string(m) + " | " +
+             format("%.0f", m > 0 ? 100.0 * o / m : 0.0) + " | " + std::to_string(f) + "/" + std::to_string(p) + " |\n";
+    };
+    for (const CategoryTally& c : tallies_) {
+        row(c.category, c.prompts, c.motions, c.obeyed, c.promptsFullyObeyed);
+        prompts += c.prompts;
+        motions += c.motions;
+        obeyed += c.obeyed;
+        full += c.promptsFullyObeyed;
+    }
+    row("**all**", prompts, motions, obeyed, full);
+    return t;
 }
 
 }  // namespace momask::eval

@@ -3,8 +3,17 @@
 // motion obeying it must show, each measured by data::analyseMotion (MotionFacts.h) and compared
 // with a plain rule below, so a verdict can be traced to one number.
 //
-// A check file is a JSON array of {"prompt": TEXT, "seconds": S, "expect": {...}} with any of:
-//   "moves"          true | false             MotionFacts::locomotes
+// A check file is a JSON array of {"prompt": TEXT, "seconds": S, "category": NAME (optional), "expect": {...}}
+// ("category" groups checks in the summary, e.g. "walk", "turn left"), with any of these expectations:
+//   "moves"          true    the motion walks or runs as a person would judge it: MotionFacts::stepping, i.e.
+//                            locomotes (root path >= 40 cm, moving >= 0.4 s) AND >= 3 alternating steps AND a
+//                            cadence in [60, 230] steps/min AND foot skate (median ankle speed while in
+//                            contact, the worse foot) <= 20 cm/s; a stepless glide fails
+//                    false   stands in place: not MotionFacts::locomotes (any root travel fails, steps or not)
+//   "gait"           "walk" | "run"
+//                    run:  MotionFacts::running = stepping AND mean speed >= 1.8 m/s AND cadence >= 130 steps/min
+//                    walk: stepping AND not running
+//   "min_cadence", "max_cadence"   MotionFacts::cadenceStepsPerMinute within the bound, steps per minute
 //   "direction"      "forward" | "backward" | "left" | "right"
 //                    the net displacement's sector (MotionFacts::displacementDirection) is that one or a
 //                    diagonal next to it ("forward" accepts forward-left and forward-right)
@@ -15,6 +24,8 @@
 //                    requires the right one not to be
 //   "waves"          "left" | "right" | "both" | "none"   HandFacts::waves, the same way
 //   "min_bow_deg"    MotionFacts::peakForwardLeanDegrees at least this
+// (The numbers are MotionFactsConfig's defaults, in centimetres for a Bandai-sized body and scaled by
+// MotionFacts::bodyScale; "moves" and "gait" use the config the facts were measured with.)
 // Unknown keys and values are errors naming the file and the entry ("FILE: entry N: field 'KEY': ...").
 #include <filesystem>
 #include <optional>
@@ -27,8 +38,12 @@ namespace momask::eval {
 
 enum class Side { None, Left, Right, Both };
 
+enum class Gait { Walk, Run };
+
 struct PromptExpectation {
     std::optional<bool> moves;
+    std::optional<Gait> gait;
+    std::optional<float> minCadence, maxCadence;   // steps per minute
     std::optional<data::Direction> direction;   // Forward, Backward, Left or Right
     std::optional<data::Direction> turn;        // Left, Right or None
     std::optional<float> minSpeedMetersPerSecond, maxSpeedMetersPerSecond;
@@ -40,6 +55,7 @@ struct PromptExpectation {
 struct PromptCheck {
     std::string prompt;
     float seconds = 0.0f;
+    std::string category;   // empty when the entry has none
     PromptExpectation expect;
 };
 
@@ -60,9 +76,30 @@ struct CheckVerdict {
 std::vector<PromptCheck> parsePromptChecks(const std::string& jsonText, const std::string& source);
 std::vector<PromptCheck> readPromptChecks(const std::filesystem::path& path);
 
-CheckVerdict checkMotion(const data::MotionFacts& facts, const PromptExpectation& expect);
+// `config` must be the one the facts were measured with (its stepping thresholds are quoted in the verdicts).
+CheckVerdict checkMotion(const data::MotionFacts& facts, const PromptExpectation& expect,
+                         const data::MotionFactsConfig& config = {});
+
+// Obeyed motions per category, in order of first appearance ("(none)" for checks without one).
+struct CategoryTally {
+    std::string category;
+    int prompts = 0;
+    int motions = 0;
+    int obeyed = 0;              // motions that obey
+    int promptsFullyObeyed = 0;  // prompts whose every motion obeys
+};
+class CategoryTallies {
+public:
+    void add(const std::string& category, int motions, int obeyed);
+    const std::vector<CategoryTally>& tallies() const { return tallies_; }
+    std::string table() const;   // a Markdown table: category | prompts | motions obey | % | prompts fully obeyed
+private:
+    std::vector<CategoryTally> tallies_;
+};
 
 // "left", "right", "both", "none".
 std::string sideName(Side side);
+// "walk", "run".
+std::string gaitName(Gait gait);
 
 }  // namespace momask::eval

@@ -8,6 +8,7 @@
 #include <map>
 
 #include "ScriptedMotion.h"
+#include "SteppingMotion.h"
 #include "SyntheticMotion.h"
 #include "TestData.h"
 #include "engine/data/MotionFacts.h"
@@ -340,6 +341,143 @@ TEST(MotionFacts, RejectsTooShortMotionsAndMissingJoints) {
         FAIL() << "expected an error";
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("left shoulder"), std::string::npos) << e.what();
+    }
+}
+
+TEST(MotionFacts, APlantedWalkSteps) {
+    test::Gait walk;   // 1.1 m/s, two steps a second, feet planted in stance
+    const auto f = data::analyseMotion(test::steppingMotion(test::bandaiLikeCharacter(), walk));
+    EXPECT_TRUE(f.locomotes);
+    EXPECT_NEAR(f.contactStepCount, 10, 1);
+    EXPECT_EQ(f.alternatingContactSteps, f.contactStepCount);
+    EXPECT_NEAR(f.contactCadenceStepsPerMinute, 120.0f, 5.0f);
+    EXPECT_LT(f.footSkateCmPerSecond, 2.0f);
+    EXPECT_NEAR(f.contactFraction[0], 0.6f, 0.1f);
+    EXPECT_NEAR(f.contactFraction[1], 0.6f, 0.1f);
+    EXPECT_EQ(f.flightFraction, 0.0f);
+    EXPECT_NEAR(f.footSkateLimitCmPerSecond, 0.25f * f.meanSpeedCmPerSecond, 0.5f);
+    EXPECT_TRUE(f.stepping);
+    EXPECT_FALSE(f.running);
+
+    walk.backward = true;   // backing up steps too
+    walk.speed = 80.0f;
+    const auto back = data::analyseMotion(test::steppingMotion(test::bandaiLikeCharacter(), walk));
+    EXPECT_TRUE(back.stepping);
+    EXPECT_EQ(back.displacementDirection, Direction::Backward);
+    EXPECT_EQ(back.turn, Direction::None);
+}
+
+TEST(MotionFacts, AGlideWithoutStepsIsNotStepping) {
+    MotionScript s;   // the root travels 1.2 m/s, the legs stand still: the feet slide along the floor
+    s.seconds = 5.0f;
+    s.walks = {{0.0f, 5.0f, 120.0f, 0.0f, false}};
+    const auto f = factsOf(s);
+    EXPECT_TRUE(f.locomotes) << "the root's travel alone still locomotes";
+    EXPECT_EQ(f.contactStepCount, 0);
+    EXPECT_EQ(f.contactCadenceStepsPerMinute, 0.0f);
+    EXPECT_NEAR(f.footSkateCmPerSecond, 120.0f, 2.0f);
+    EXPECT_EQ(f.contactFraction[0], 1.0f);
+    EXPECT_FALSE(f.stepping);
+    EXPECT_FALSE(f.running);
+
+    s.walks = {{0.0f, 5.0f, 26.0f, 0.0f, false}};   // a slow drift (0.26 m/s)
+    const auto drift = factsOf(s);
+    EXPECT_TRUE(drift.locomotes);
+    EXPECT_NEAR(drift.footSkateCmPerSecond, 26.0f, 1.0f);
+    EXPECT_FALSE(drift.stepping);
+}
+
+TEST(MotionFacts, SkatingStepsAreNotStepping) {
+    test::Gait walk;
+    walk.slip = 0.5f;   // each stance foot slides forward at half the body's speed
+    const auto skating = data::analyseMotion(test::steppingMotion(test::bandaiLikeCharacter(), walk));
+    EXPECT_NEAR(skating.contactStepCount, 10, 1) << "the feet still lift and land";
+    EXPECT_NEAR(skating.footSkateCmPerSecond, 55.0f, 2.0f);
+    EXPECT_GT(skating.footSkateCmPerSecond, skating.footSkateLimitCmPerSecond);
+    EXPECT_FALSE(skating.stepping);
+
+    walk.slip = 0.15f;   // a little slide (16 cm/s) is within the limit (27 cm/s at 1.1 m/s)
+    const auto slight = data::analyseMotion(test::steppingMotion(test::bandaiLikeCharacter(), walk));
+    EXPECT_NEAR(slight.footSkateCmPerSecond, 16.5f, 2.0f);
+    EXPECT_TRUE(slight.stepping);
+}
+
+TEST(MotionFacts, ARunHasFlightAndAFastWalkHasNone) {
+    test::Gait run;
+    run.speed = 280.0f;
+    run.cycleSeconds = 0.7f;   // 171 steps a minute
+    run.stanceFraction = 0.35f;
+    run.liftCm = 20.0f;
+    const auto r = data::analyseMotion(test::steppingMotion(test::bandaiLikeCharacter(), run));
+    EXPECT_TRUE(r.stepping);
+    EXPECT_NEAR(r.contactCadenceStepsPerMinute, 171.0f, 6.0f);
+    EXPECT_GT(r.flightFraction, 0.1f);
+    EXPECT_LT(r.footSkateCmPerSecond, 5.0f);
+    EXPECT_TRUE(r.running);
+
+    test::Gait brisk;   // 2 m/s and 150 steps a minute, but always a foot on the floor
+    brisk.speed = 200.0f;
+    brisk.cycleSeconds = 0.8f;
+    const auto w = data::analyseMotion(test::steppingMotion(test::bandaiLikeCharacter(), brisk));
+    EXPECT_TRUE(w.stepping);
+    EXPECT_EQ(w.flightFraction, 0.0f);
+    EXPECT_FALSE(w.running);
+
+    run.speed = 150.0f;   // a slow jog is no run either
+    EXPECT_FALSE(data::analyseMotion(test::steppingMotion(test::bandaiLikeCharacter(), run)).running);
+}
+
+TEST(MotionFacts, StampingInPlaceIsNoStep) {
+    test::Gait stamp;
+    stamp.speed = 0.0f;   // the feet lift and land where they were
+    const auto f = data::analyseMotion(test::steppingMotion(test::bandaiLikeCharacter(), stamp));
+    EXPECT_FALSE(f.locomotes);
+    EXPECT_EQ(f.contactStepCount, 0);
+    EXPECT_FALSE(f.stepping);
+}
+
+TEST(MotionFacts, TheSteppingFactsWorkOnTheCmuSkeleton) {
+    const auto f = data::analyseMotion(test::steppingMotion(test::cmuLikeCharacter(), test::Gait{}));
+    EXPECT_TRUE(f.stepping);
+    EXPECT_NEAR(f.contactCadenceStepsPerMinute, 120.0f, 5.0f);
+}
+
+// Real walks and runs of both Bandai sets step; the runs at 1.8 m/s or more run, the walks do not.
+TEST(MotionFacts, RealWalksAndRunsStep) {
+    MOMASK_REQUIRE_MOCAP(mocap);
+    std::map<std::string, std::vector<std::filesystem::path>> byContent;
+    for (const char* set : {"dataset-1", "dataset-2"})
+        for (const auto& entry : std::filesystem::directory_iterator(mocap / "bandai-namco" / set / "data")) {
+            if (entry.path().extension() != ".bvh") continue;
+            const std::string stem = entry.path().stem().string();
+            const size_t a = stem.find('_'), b = stem.find('_', a + 1);
+            const std::string content = stem.substr(a + 1, b - a - 1);
+            if (content == "walk" || content == "run" || content == "dash" || content == "walk-back" || content == "walk-turn-left")
+                byContent[content].push_back(entry.path());
+        }
+    for (auto& [content, files] : byContent) {
+        std::sort(files.begin(), files.end());
+        const int n = std::min<int>(16, static_cast<int>(files.size()));
+        int longEnough = 0, stepping = 0, fast = 0, running = 0;
+        std::string misses;
+        for (int i = 0; i < n; ++i) {
+            const std::filesystem::path& file = files[i * files.size() / n];
+            const data::MotionFacts f = data::analyseMotion(motion::readBvh(file));
+            if (f.durationSeconds < 2.0f) continue;   // a few takes are cut to a second
+            ++longEnough;
+            stepping += f.stepping;
+            if (!f.stepping) misses += " " + file.stem().string();
+            const bool isRun = content == "run" || content == "dash";
+            if (isRun && f.meanSpeedCmPerSecond >= 180.0f) {
+                ++fast;
+                running += f.running;
+            }
+            if (!isRun) {
+                EXPECT_FALSE(f.running) << file.stem().string() << " walks at " << f.meanSpeedCmPerSecond << " cm/s";
+            }
+        }
+        EXPECT_GE(stepping, longEnough - 1) << content << " not stepping:" << misses;
+        EXPECT_GE(running, fast - fast / 8) << content;
     }
 }
 
