@@ -7,13 +7,15 @@
 // ("category" groups checks in the summary, e.g. "walk", "turn left"), with any of these expectations:
 //   "moves"          true    the motion walks or runs as a person would judge it: MotionFacts::stepping, i.e.
 //                            locomotes (root path >= 40 cm, moving >= 0.4 s) AND >= 3 alternating steps AND a
-//                            cadence in [60, 230] steps/min AND foot skate (median ankle speed while in
-//                            contact, the worse foot) <= 20 cm/s; a stepless glide fails
+//                            contact cadence in [60, 240] steps/min AND foot skate (median ankle speed while in
+//                            contact, the worse foot) <= max(25 cm/s, 0.3 x mean speed); a stepless glide fails
 //                    false   stands in place: not MotionFacts::locomotes (any root travel fails, steps or not)
 //   "gait"           "walk" | "run"
-//                    run:  MotionFacts::running = stepping AND mean speed >= 1.8 m/s AND cadence >= 130 steps/min
-//                    walk: stepping AND not running
-//   "min_cadence", "max_cadence"   MotionFacts::cadenceStepsPerMinute within the bound, steps per minute
+//                    run:  MotionFacts::running = stepping AND mean speed >= 1.8 m/s AND contact cadence >= 120
+//                          steps/min AND both feet off the floor in >= 5 % of the moving frames (flight)
+//                    walk: stepping AND not running (a brisk 2 m/s walk without flight is a walk)
+//   "min_cadence", "max_cadence"   MotionFacts::contactCadenceStepsPerMinute (landings) within the bound, steps
+//                    per minute (a walk ~90-130, a jog or run ~140-200)
 //   "direction"      "forward" | "backward" | "left" | "right"
 //                    the net displacement's sector (MotionFacts::displacementDirection) is that one or a
 //                    diagonal next to it ("forward" accepts forward-left and forward-right)
@@ -24,7 +26,7 @@
 //                    requires the right one not to be
 //   "waves"          "left" | "right" | "both" | "none"   HandFacts::waves, the same way
 //   "min_bow_deg"    MotionFacts::peakForwardLeanDegrees at least this
-// (The numbers are MotionFactsConfig's defaults, in centimetres for a Bandai-sized body and scaled by
+// (The numbers are MotionFactsConfig's defaults, the centimetres for a Bandai-sized body, scaled by
 // MotionFacts::bodyScale; "moves" and "gait" use the config the facts were measured with.)
 // Unknown keys and values are errors naming the file and the entry ("FILE: entry N: field 'KEY': ...").
 #include <filesystem>

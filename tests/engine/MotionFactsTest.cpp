@@ -355,7 +355,7 @@ TEST(MotionFacts, APlantedWalkSteps) {
     EXPECT_NEAR(f.contactFraction[0], 0.6f, 0.1f);
     EXPECT_NEAR(f.contactFraction[1], 0.6f, 0.1f);
     EXPECT_EQ(f.flightFraction, 0.0f);
-    EXPECT_NEAR(f.footSkateLimitCmPerSecond, 0.25f * f.meanSpeedCmPerSecond, 0.5f);
+    EXPECT_NEAR(f.footSkateLimitCmPerSecond, 0.3f * f.meanSpeedCmPerSecond, 0.5f);
     EXPECT_TRUE(f.stepping);
     EXPECT_FALSE(f.running);
 
@@ -396,7 +396,7 @@ TEST(MotionFacts, SkatingStepsAreNotStepping) {
     EXPECT_GT(skating.footSkateCmPerSecond, skating.footSkateLimitCmPerSecond);
     EXPECT_FALSE(skating.stepping);
 
-    walk.slip = 0.15f;   // a little slide (16 cm/s) is within the limit (27 cm/s at 1.1 m/s)
+    walk.slip = 0.15f;   // a little slide (16 cm/s) is within the limit (33 cm/s at 1.1 m/s)
     const auto slight = data::analyseMotion(test::steppingMotion(test::bandaiLikeCharacter(), walk));
     EXPECT_NEAR(slight.footSkateCmPerSecond, 16.5f, 2.0f);
     EXPECT_TRUE(slight.stepping);

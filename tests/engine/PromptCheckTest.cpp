@@ -129,7 +129,7 @@ TEST(PromptCheck, AGlideIsNoWalkAndNoStandingStill) {
     const std::string& measured = walk.criteria[0].measured;
     EXPECT_EQ(measured.rfind("no (", 0), 0u) << measured;
     EXPECT_NE(measured.find("0 alternating steps < 3"), std::string::npos) << measured;
-    EXPECT_NE(measured.find("foot skate 120 cm/s > 30"), std::string::npos) << measured;
+    EXPECT_NE(measured.find("foot skate 120 cm/s > 36"), std::string::npos) << measured;
     EXPECT_FALSE(eval::checkMotion(glide, expectationOf(R"({"moves": false})")).pass()) << "a glide is no standing still";
     EXPECT_FALSE(eval::checkMotion(glide, expectationOf(R"({"gait": "walk"})")).pass());
 
@@ -137,7 +137,7 @@ TEST(PromptCheck, AGlideIsNoWalkAndNoStandingStill) {
     skating.slip = 0.5f;
     const eval::CheckVerdict skate = eval::checkMotion(factsOf(skating), expectationOf(R"({"moves": true})"));
     EXPECT_FALSE(skate.pass());
-    EXPECT_NE(skate.criteria[0].measured.find("foot skate 55 cm/s > 27"), std::string::npos) << skate.criteria[0].measured;
+    EXPECT_NE(skate.criteria[0].measured.find("foot skate 55 cm/s > 33"), std::string::npos) << skate.criteria[0].measured;
     EXPECT_EQ(skate.criteria[0].measured.find("alternating steps <"), std::string::npos) << skate.criteria[0].measured;
 
     const eval::CheckVerdict planted = eval::checkMotion(factsOf(test::Gait{}), expectationOf(R"({"moves": true})"));
