@@ -184,16 +184,24 @@ CheckVerdict checkMotion(const data::MotionFacts& facts, const PromptExpectation
                 !facts.locomotes);
     }
     if (expect.gait) {
-        const bool pass = *expect.gait == Gait::Run ? facts.running : facts.stepping && !facts.running;
-        std::string measured = facts.running ? "run" : facts.stepping ? "walk" : "no stepping";
-        measured += format(" (%.2f m/s", facts.meanSpeedMetersPerSecond());
-        if (*expect.gait == Gait::Run && facts.meanSpeedCmPerSecond < k.runSpeedCmPerSecond * scale)
-            measured += format(" < %.2f", k.runSpeedCmPerSecond * scale / 100.0);
-        measured += format(", cadence %.0f/min", facts.contactCadenceStepsPerMinute);
-        if (*expect.gait == Gait::Run && facts.contactCadenceStepsPerMinute < k.runCadenceStepsPerMinute)
-            measured += format(" < %.0f", k.runCadenceStepsPerMinute);
-        if (!facts.stepping) measured += "; " + steppingDetail();
-        add("gait", gaitName(*expect.gait), measured + ")", pass);
+        const bool run = *expect.gait == Gait::Run;
+        const bool pass = run ? facts.running : facts.stepping && !facts.running;
+        std::string measured;
+        if (!facts.stepping) {
+            measured = "no stepping (" + format("%.2f m/s; ", facts.meanSpeedMetersPerSecond()) + steppingDetail() + ")";
+        } else {
+            // The run rule's numbers, marked where a run prompt's motion misses them.
+            measured = std::string(facts.running ? "run" : "walk") + format(" (%.2f m/s", facts.meanSpeedMetersPerSecond());
+            if (run && facts.meanSpeedCmPerSecond < k.runSpeedCmPerSecond * scale)
+                measured += format(" < %.2f", k.runSpeedCmPerSecond * scale / 100.0);
+            measured += format(", cadence %.0f/min", facts.contactCadenceStepsPerMinute);
+            if (run && facts.contactCadenceStepsPerMinute < k.runCadenceStepsPerMinute)
+                measured += format(" < %.0f", k.runCadenceStepsPerMinute);
+            measured += format(", flight %.0f %%", 100.0 * facts.flightFraction);
+            if (run && facts.flightFraction < k.minRunFlightFraction) measured += format(" < %.0f", 100.0 * k.minRunFlightFraction);
+            measured += ")";
+        }
+        add("gait", gaitName(*expect.gait), measured, pass);
     }
     if (expect.minCadence)
         add("min_cadence", format(">= %.0f steps/min", *expect.minCadence), format("%.0f steps/min", facts.contactCadenceStepsPerMinute),

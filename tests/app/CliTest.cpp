@@ -6,6 +6,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "TestData.h"
 #include "engine/character/GltfReader.h"
@@ -149,6 +150,26 @@ TEST(Cli, EvalPromptsMeasuresEveryMotionAndWritesAReport) {
     std::ifstream in(report);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     EXPECT_NE(text.find("| 1 | a person walks forward | 2 | moves yes |"), std::string::npos) << text;
+
+    // With a category, without the root refiner, and the verdicts as JSON.
+    std::ofstream(dir / "walk.json") << R"([{"prompt": "a person walks forward", "seconds": 2, "category": "walk", "expect": {"moves": true, "gait": "walk"}}])";
+    const std::string json = (dir / "verdicts.json").string();
+    const CliRun raw = runMomask("eval prompts '" + (dir / "walk.json").string() + "' --samples 2 --steps 4 --threads 2 --no-refine --json '" +
+                                 json + "'");
+    ASSERT_EQ(raw.exitCode, 0) << raw.out;
+    EXPECT_NE(raw.out.find("(moves yes, gait walk)  [walk]"), std::string::npos) << raw.out;
+    EXPECT_NE(raw.out.find("| category | prompts | motions obey |"), std::string::npos) << raw.out;
+    EXPECT_NE(raw.out.find("| walk | 1 | "), std::string::npos) << raw.out;
+    std::ifstream jsonIn(json);
+    const nlohmann::json verdicts = nlohmann::json::parse(jsonIn);
+    EXPECT_EQ(verdicts["refined"], false);
+    EXPECT_EQ(verdicts["motions"], 2);
+    ASSERT_EQ(verdicts["checks"].size(), 1u);
+    EXPECT_EQ(verdicts["checks"][0]["category"], "walk");
+    ASSERT_EQ(verdicts["checks"][0]["samples"].size(), 2u);
+    EXPECT_EQ(verdicts["checks"][0]["samples"][0]["criteria"][0]["name"], "moves");
+    EXPECT_TRUE(verdicts["checks"][0]["samples"][0]["facts"].contains("foot_skate_cm_s"));
+    EXPECT_EQ(verdicts["categories"][0]["category"], "walk");
 
     std::ofstream(dir / "bad.json") << R"([{"prompt": "x", "seconds": 2, "expect": {"turn": "up"}}])";
     const CliRun bad = runMomask("eval prompts '" + (dir / "bad.json").string() + "'");
