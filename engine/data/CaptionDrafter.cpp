@@ -97,13 +97,18 @@ struct Pace {
 
 // Pace words from the mean ground speed while moving (cm/s).
 Pace paceFor(float speed) {
-    if (speed < 50.0f) return {{{"shuffle", ""}, {"walk", "very slowly"}, {"creep", ""}}, "shuffling", true};
-    if (speed < 90.0f) return {{{"walk", "slowly"}, {"stroll", ""}, {"amble", ""}}, "walking", true};
-    if (speed < 150.0f) return {{{"walk", ""}, {"walk", "at a steady pace"}, {"walk", "at a normal pace"}}, "walking", false};
-    if (speed < 200.0f) return {{{"walk", "briskly"}, {"stride", "quickly"}, {"walk", "at a brisk pace"}}, "walking", false};
-    if (speed < 300.0f) return {{{"jog", ""}, {"run", "at a moderate pace"}, {"jog", "steadily"}}, "jogging", false};
-    if (speed < 450.0f) return {{{"run", ""}, {"run", "fast"}, {"race", ""}}, "running", false};
-    return {{{"sprint", ""}, {"dash", "at full speed"}, {"sprint", "flat out"}}, "sprinting", false};
+    if (speed < 50.0f)
+        return {{{"shuffle", ""}, {"walk", "very slowly"}, {"creep", ""}, {"inch", "along"}, {"totter", ""}}, "shuffling", true};
+    if (speed < 90.0f)
+        return {{{"walk", "slowly"}, {"stroll", ""}, {"amble", ""}, {"saunter", ""}, {"walk", "at a leisurely pace"}}, "walking", true};
+    if (speed < 150.0f)
+        return {{{"walk", ""}, {"walk", "at a steady pace"}, {"walk", "at a normal pace"}, {"step", ""}}, "walking", false};
+    if (speed < 200.0f)
+        return {{{"walk", "briskly"}, {"stride", "quickly"}, {"walk", "at a brisk pace"}, {"march", ""}, {"hurry", ""}}, "walking", false};
+    if (speed < 300.0f)
+        return {{{"jog", ""}, {"run", "at a moderate pace"}, {"jog", "steadily"}, {"trot", ""}, {"run", "lightly"}}, "jogging", false};
+    if (speed < 450.0f) return {{{"run", ""}, {"run", "fast"}, {"race", ""}, {"dash", ""}, {"rush", ""}}, "running", false};
+    return {{{"sprint", ""}, {"dash", "at full speed"}, {"sprint", "flat out"}, {"run", "as fast as possible"}}, "sprinting", false};
 }
 
 // Where it goes, relative to its initial facing; `straight` allows "straight ahead".
@@ -151,6 +156,15 @@ public:
             if (words >= kMinWords && words <= kMaxWords) break;
         }
         return text;
+    }
+
+    // A short caption: the events alone, without the sentences about the clip as a whole, and every
+    // other time without the minor beats (pauses, stops, standing still).
+    std::string core(Random& random, int layoutHint) const {
+        std::vector<Beat> kept = collectBeats();
+        if (random.chance(0.5))
+            kept.erase(std::remove_if(kept.begin(), kept.end(), [](const Beat& b) { return b.priority == 2; }), kept.end());
+        return compose(kept, 0, layoutHint, random);
     }
 
 private:
@@ -224,6 +238,9 @@ private:
                 if (!distance.empty()) options.push_back({{v.verb, joinNonEmpty({dir, v.rest, distance}, " ")}});
             }
         }
+        if (d == Direction::Backward && movingSpeed() < 200.0f)
+            for (const Verb& v : std::vector<Verb>{{"back", "up"}, {"step", "backwards"}, {"retreat", ""}, {"move", "backwards"}})
+                options.push_back({{v.verb, joinNonEmpty({v.rest, distance}, " ")}});
         if (sideways && movingSpeed() < 150.0f)
             options.push_back({{"sidestep", joinNonEmpty({d == Direction::Left ? "to the left" : "to the right", distance}, " ")}});
         if (!f_.movingAtStart)
@@ -240,15 +257,29 @@ private:
         const std::string side = f_.turn == Direction::Left ? "left" : "right";
         const std::string spin = f_.turn == Direction::Left ? "counterclockwise" : "clockwise";
         std::vector<Verb> turnVerbs;
-        if (angle < 60.0f) turnVerbs = {{"turn", "slightly to the " + side}, {"veer", "a little to the " + side}};
+        if (angle < 60.0f)
+            turnVerbs = {{"turn", "slightly to the " + side}, {"veer", "a little to the " + side}, {"drift", "to the " + side},
+                         {"bear", "slightly " + side}, {"curve", "gently to the " + side}};
         else if (angle < 120.0f) {
-            turnVerbs = {{"turn", side}, {"make", "a " + side + " turn"}, {"turn", "to the " + side}};
+            turnVerbs = {{"turn", side},
+                         {"make", "a " + side + " turn"},
+                         {"turn", "to the " + side},
+                         {"veer", "off to the " + side},
+                         {"curve", "to the " + side},
+                         {"bear", side},
+                         {"swing", "around to the " + side},
+                         {"change", "direction to the " + side},
+                         {"head", "off to the " + side}};
             if (angle >= 75.0f && angle <= 105.0f) turnVerbs.push_back({"turn", "about ninety degrees to the " + side});
-        } else if (angle < 160.0f) turnVerbs = {{"turn", "sharply to the " + side}, {"make", "a sharp " + side + " turn"}};
-        else if (angle < 220.0f) turnVerbs = {{"turn", "around to the " + side}, {"turn", spin + " all the way around"}};
-        else if (angle < 320.0f)
+        } else if (angle < 160.0f) {
+            turnVerbs = {{"turn", "sharply to the " + side}, {"make", "a sharp " + side + " turn"}, {"swing", "hard to the " + side},
+                         {"wheel", "around to the " + side}};
+        } else if (angle < 220.0f) {
+            turnVerbs = {{"turn", "around to the " + side}, {"turn", spin + " all the way around"},
+                         {"swing", "all the way around to the " + side}};
+        } else if (angle < 320.0f) {
             turnVerbs = {{"turn", "about three quarters of the way around to the " + side}, {"turn", spin + " most of the way around"}};
-        else {
+        } else {
             const int turnsCount = static_cast<int>(std::lround(angle / 360.0f));
             const std::string times = turnsCount == 1 ? "a full circle" : numberWord(turnsCount) + " full circles";
             turnVerbs = {{"spin", times + " to the " + side}, {"spin", spin + " through " + times}};
@@ -329,11 +360,14 @@ private:
             const std::string& level = levels[k % levels.size()];
             const std::string& when = whens[k % whens.size()];
             Clause clause;
-            if (h.raiseCount >= 2) {
-                const std::string times = h.raiseCount == 2 ? "twice" : h.raiseCount == 3 ? "three times" : "several times";
-                clause.push_back({"raise", joinNonEmpty({part, level, times}, " ")});
-            } else {
-                clause.push_back({"raise", joinNonEmpty({part, level, when}, " ")});
+            // raise / lift / put up / bring up: the same fact in the words people use.
+            const std::string times = h.raiseCount == 2 ? "twice" : h.raiseCount == 3 ? "three times" : "several times";
+            const std::string after = h.raiseCount >= 2 ? times : when;
+            switch (k % 4) {
+                case 0: clause.push_back({"raise", joinNonEmpty({part, level, after}, " ")}); break;
+                case 1: clause.push_back({"lift", joinNonEmpty({part, level, after}, " ")}); break;
+                case 2: clause.push_back({"put", joinNonEmpty({part, "up", level, after}, " ")}); break;
+                default: clause.push_back({"bring", joinNonEmpty({part, "up", level, after}, " ")}); break;
             }
             if (h.waves) {
                 clause.push_back(waveVerb(h, g.pronoun, goodbye, k));
@@ -572,16 +606,19 @@ private:
 
 }  // namespace
 
-std::vector<std::string> draftCaptions(const motion::Motion& motion, const ClipLabels& labels, int variants, uint64_t seed) {
+std::vector<std::string> draftCaptions(const motion::Motion& motion, const ClipLabels& labels, int variants, uint64_t seed,
+                                       int coreVariants) {
     const MotionFacts facts = analyseMotion(motion);
     const Drafter drafter(facts, labels);
     std::vector<std::string> out;
     const int firstLayout = static_cast<int>(Random(seed).next() % 4);
-    for (int v = 0; v < variants; ++v) {
+    for (int v = 0; v < variants + coreVariants; ++v) {
         Random random(seed ^ (0xD1B54A32D192ED03ull * static_cast<uint64_t>(v + 1)));
-        std::string text = drafter.draft(random, firstLayout + v);
+        const bool core = v >= variants;
+        auto draft = [&](int layout) { return core ? drafter.core(random, layout) : drafter.draft(random, layout); };
+        std::string text = draft(firstLayout + v);
         for (int retry = 1; retry <= 8 && std::find(out.begin(), out.end(), text) != out.end(); ++retry)
-            text = drafter.draft(random, firstLayout + v + retry);
+            text = draft(firstLayout + v + retry);
         out.push_back(std::move(text));
     }
     return out;

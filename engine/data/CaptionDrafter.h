@@ -23,8 +23,10 @@ struct ClipLabels {
 };
 
 // `variants` differently worded captions (sentence structure, synonyms, clause order), each of
-// 30-60 words (none for variants <= 0); the same (motion, labels, variants, seed) always gives the
-// same captions, and a motion whose facts mirror left-right exactly gets the mirrorCaption of them.
+// 30-60 words (none for variants <= 0), then `coreVariants` short ones that say only the events
+// ("A person jogs forward, then veers off to the right."; no sentences about posture, steps or
+// duration); the same (motion, labels, variants, seed, coreVariants) always gives the same
+// captions, and a motion whose facts mirror left-right exactly gets the mirrorCaption of them.
 // `motion` is in the model skeleton (root Hips, centimetres, Y up, faces +Z, left = +X): distances
 // and speeds are read as centimetres. Its facts come from analyseMotion (MotionFacts.h), which
 // throws momask::Error for a motion without the joints it needs.
@@ -37,6 +39,6 @@ struct ClipLabels {
 // facts cannot check (punch, kick, slash, guide, call, respond, dance) are said as labelled,
 // without timing; hand oscillations during them are "swings", not waves.
 std::vector<std::string> draftCaptions(const motion::Motion& motion, const ClipLabels& labels, int variants,
-                                       uint64_t seed);
+                                       uint64_t seed, int coreVariants = 0);
 
 }  // namespace momask::data

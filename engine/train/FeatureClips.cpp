@@ -64,7 +64,11 @@ FeatureClips normalised(const data::Dataset& dataset, const std::vector<size_t>&
         stats.normalise(r);
         FeatureClip c;
         c.id = clip.id;
-        for (const data::Caption& caption : clip.captions) c.captions.push_back(caption.text);
+        for (const data::Caption& caption : clip.captions) {
+            c.captions.push_back(caption.text);
+            c.humanCaptions = c.humanCaptions || caption.human;
+        }
+        c.labels = clip.labels;
         c.rows = torch::from_blob(r.values.data(), {r.frames, r.layout.dim()}, torch::kFloat32).clone();
         std::vector<float>().swap(r.values);
         out.clips.push_back(std::move(c));

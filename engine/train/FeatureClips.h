@@ -3,6 +3,7 @@
 // Every clip is encoded with FeatureCodec::encode without an anchor (canonical placement: root
 // starts at XZ = 0 facing +Z, floor at y = 0) and normalised with the statistics of the TRAIN split
 // (spec §1.5: the reference uses whole-dataset statistics; ours leave val/test unseen).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,8 @@ namespace momask::train {
 struct FeatureClip {
     std::string id;                      // Clip::id
     std::vector<std::string> captions;   // at least one
+    bool humanCaptions = false;          // some caption was written by a person (Caption::human)
+    std::optional<data::ClipLabels> labels;   // Clip::labels: lets captions be drafted for a crop
     torch::Tensor rows;                  // [frames, D] float32, normalised
 };
 

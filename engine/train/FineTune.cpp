@@ -56,19 +56,8 @@ fs::path baseData(const FineTuneRequest& r, const model::ModelDirectory& base) {
                 ") is not on this machine: give the base data with --replay DIR, or --replay-share 0 to fine-tune without it");
 }
 
-// The transformer of `modelDir` scored on `clips` as TransformerTrainer::validate does.
 TransformerScore scoreModel(const fs::path& modelDir, const FeatureClips& clips, const TrainingOptions& options) {
-    const model::ModelDirectory dir(modelDir);
-    TrainingData data;
-    data.train = clips;
-    data.val = clips;
-    TransformerTrainer trainer(model::transformerConfigFromJson(dir.section("transformer"), dir.configFile().string() + ": transformer"),
-                               model::loadMotionTokenizer(dir), model::TextEncoder(model::TextEncoderImpl::load(modelDir)), data,
-                               options);
-    model::loadModule(*trainer.transformer(), dir.file(model::ModelPart::Transformer));
-    for (auto& module : trainer.modules()) module.second->eval();
-    torch::NoGradGuard noGrad;
-    const Validation v = trainer.validate();
+    const Validation v = validateSavedTransformer(modelDir, clips, options);
     return {v.loss, v.metrics.at("accuracy")};
 }
 

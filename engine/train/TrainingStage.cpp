@@ -1,12 +1,14 @@
 #include "engine/train/TrainingStage.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdarg>
 #include <memory>
 #include <set>
 
 #include "engine/data/DatasetBuilder.h"
 #include "engine/data/DatasetCache.h"
+#include "engine/data/IrrelevantDetail.h"
 #include "engine/features/FeatureCodec.h"
 #include "engine/features/FeatureStats.h"
 #include "engine/model/JsonFields.h"
@@ -182,19 +184,66 @@ StageReport trainAndRecord(Stage stage, const StageRequest& request, const model
     return report;
 }
 
-// Trains the sentencepiece caption tokenizer on the train captions when the model has none
-// ("text_tokenizer": {"vocab_size"}); true when it did.
-bool trainTextTokenizerIfAbsent(const StageRequest& request, const model::ModelDirectory& dir, const Prepared& p) {
-    if (dir.has(model::ModelPart::TextTokenizer)) return false;
+std::vector<std::string> captionsOf(const FeatureClips& clips) {
+    std::vector<std::string> captions;
+    for (const FeatureClip& c : clips.clips) captions.insert(captions.end(), c.captions.begin(), c.captions.end());
+    return captions;
+}
+
+// Trains the sentencepiece caption tokenizer on `captions` ("text_tokenizer": {"vocab_size"}).
+void trainTextTokenizer(const StageRequest& request, const model::ModelDirectory& dir, const std::vector<std::string>& captions) {
     const json textOverrides = request.overrides.value("text_tokenizer", json::object());
     model::JsonFields text(textOverrides, "--config text_tokenizer");
     const int vocabulary = text.getOr<int>("vocab_size", kDefaultTextVocabulary);
     text.rejectUnknown();
-    std::vector<std::string> captions;
-    for (const FeatureClip& c : p.data.train.clips) captions.insert(captions.end(), c.captions.begin(), c.captions.end());
     model::TextTokenizer::train(captions, vocabulary, dir.file(model::ModelPart::TextTokenizer));
-    note(request.console, "caption tokenizer: trained on %zu train captions (at most %d pieces)", captions.size(), vocabulary);
+    note(request.console, "caption tokenizer: trained on %zu captions (at most %d pieces)", captions.size(), vocabulary);
+}
+
+// The same when the model has none; true when it did.
+bool trainTextTokenizerIfAbsent(const StageRequest& request, const model::ModelDirectory& dir,
+                                const std::vector<std::string>& captions) {
+    if (dir.has(model::ModelPart::TextTokenizer)) return false;
+    trainTextTokenizer(request, dir, captions);
     return true;
+}
+
+// The crop options of a fresh transformer run: the model's section "transformer_crops" (written at
+// the first run, so that a resumed run rebuilds the same crops) with --config "crops" merged in.
+TokenCropOptions cropOptions(const StageRequest& request, const model::ModelDirectory& dir, const TrainingOptions& options) {
+    TokenCropOptions o;
+    json given = dir.hasSection("transformer_crops") ? dir.section("transformer_crops") : json::object();
+    if (request.overrides.contains("crops")) given.merge_patch(request.overrides.at("crops"));
+    model::JsonFields f(given, "--config crops");
+    o.cropsPerClip = f.getOr<int>("crops_per_clip", o.cropsPerClip);
+    o.minFrames = f.getOr<int>("min_frames", o.minFrames);
+    o.expressiveCaptions = f.getOr<int>("expressive_captions", o.expressiveCaptions);
+    o.coreCaptions = f.getOr<int>("core_captions", o.coreCaptions);
+    o.balancePower = f.getOr<double>("balance_power", o.balancePower);
+    o.detailShare = f.getOr<double>("detail_share", o.detailShare);
+    f.rejectUnknown();
+    o.seed = options.seed;
+    o.threads = options.threads;
+    dir.setSection("transformer_crops", {{"crops_per_clip", o.cropsPerClip}, {"min_frames", o.minFrames},
+                                         {"expressive_captions", o.expressiveCaptions}, {"core_captions", o.coreCaptions},
+                                         {"balance_power", o.balancePower}, {"detail_share", o.detailShare}});
+    return o;
+}
+
+// " run 9% walk 8% ...": the contents drawn at least 2 % of the time.
+std::string largestShares(const TokenCrops& crops) {
+    std::string out;
+    for (const auto& [content, share] : crops.contentShares())
+        if (share >= 0.02)
+            out += " " + (content.empty() ? std::string("(none)") : content) + " " + std::to_string(std::lround(100 * share)) + "%";
+    return out;
+}
+
+// Captions for the caption vocabulary: the crops' and a sample of irrelevant-detail sentences.
+std::vector<std::string> vocabularyCorpus(const TokenCrops& crops) {
+    std::vector<std::string> corpus = crops.captions();
+    for (uint64_t i = 0; i < 4000; ++i) corpus.push_back(data::irrelevantDetail(i));
+    return corpus;
 }
 
 StageReport tokenizerStage(const StageRequest& request, const model::ModelDirectory& dir) {
@@ -206,7 +255,7 @@ StageReport tokenizerStage(const StageRequest& request, const model::ModelDirect
         model::TokenizerConfig::fromJson(merged(base, request.overrides, "tokenizer"), "--config tokenizer");
 
     std::vector<fs::path> written;
-    if (trainTextTokenizerIfAbsent(request, dir, p)) written.push_back(dir.file(model::ModelPart::TextTokenizer));
+    if (trainTextTokenizerIfAbsent(request, dir, captionsOf(p.data.train))) written.push_back(dir.file(model::ModelPart::TextTokenizer));
     if (p.statsComputed) written.push_back(dir.file(model::ModelPart::Stats));
 
     TokenizerTrainer trainer(config, p.data, *p.codec, p.options);
@@ -220,7 +269,8 @@ StageReport tokenizerStage(const StageRequest& request, const model::ModelDirect
 
 StageReport transformerStage(const StageRequest& request, const model::ModelDirectory& dir) {
     checkSections(request.overrides, request.startFromModel ? std::set<std::string>{"training"}
-                                                            : std::set<std::string>{"training", "transformer", "text_encoder"},
+                                                            : std::set<std::string>{"training", "transformer", "text_encoder",
+                                                                                    "text_tokenizer", "crops"},
                   Stage::Transformer);
     if (request.startFromModel && !request.hfT5.empty())
         throw Error("--t5: a model being fine-tuned keeps its own text encoder");
@@ -232,6 +282,24 @@ StageReport transformerStage(const StageRequest& request, const model::ModelDire
     Prepared p = prepare(Stage::Transformer, request, dir, true);
 
     const bool fromModel = request.startFromModel && !p.checkpoint;
+    // A fresh run trains on crops with their own captions (TokenCrops.h); a fine-tune on whole clips.
+    std::unique_ptr<TokenCrops> trainCrops, valCrops;
+    if (!request.startFromModel) {
+        TokenCropOptions o = cropOptions(request, dir, p.options);
+        trainCrops = std::make_unique<TokenCrops>(p.data.train, p.data.stats, *p.codec, tokenizer, o, "train");
+        o.seed ^= 0x7A11DA7Eull;
+        o.detailShare = 0.0;
+        valCrops = std::make_unique<TokenCrops>(p.data.val, p.data.stats, *p.codec, tokenizer, o, "val");
+        note(request.console, "crops: %lld train (%lld clips too short), %lld val, tokens and captions in %.1f s; draws by content:%s",
+             static_cast<long long>(trainCrops->size()), static_cast<long long>(trainCrops->droppedClips()),
+             static_cast<long long>(valCrops->size()), trainCrops->seconds() + valCrops->seconds(),
+             largestShares(*trainCrops).c_str());
+        // The caption vocabulary of a fresh run: trained on the crops' captions when the model has
+        // none, or anew when --config has a "text_tokenizer" section.
+        if (request.hfT5.empty() && !p.checkpoint &&
+            (!dir.has(model::ModelPart::TextTokenizer) || request.overrides.contains("text_tokenizer")))
+            trainTextTokenizer(request, dir, vocabularyCorpus(*trainCrops));
+    }
     model::TextEncoder text{nullptr};
     if (fromModel) {
         dir.require(model::ModelPart::Transformer);
@@ -260,7 +328,8 @@ StageReport transformerStage(const StageRequest& request, const model::ModelDire
         model::transformerConfigFromJson(merged(base, request.overrides, "transformer"), "--config transformer");
 
     TransformerTrainer trainer(config, tokenizer, text, p.data, p.options,
-                               {request.replay.empty() ? nullptr : &p.replay, request.replayShare});
+                               {request.replay.empty() ? nullptr : &p.replay, request.replayShare},
+                               {trainCrops.get(), valCrops.get()});
     if (fromModel) model::loadModule(*trainer.transformer(), dir.file(model::ModelPart::Transformer));
     StageReport report = trainAndRecord(Stage::Transformer, request, dir, p, trainer, trainer.batcher());
     model::saveModule(*trainer.transformer(), dir.file(model::ModelPart::Transformer),
@@ -294,7 +363,7 @@ StageReport evaluatorStage(const StageRequest& request, const model::ModelDirect
     checkSections(request.overrides, {"training", "evaluator", "text_tokenizer"}, Stage::Evaluator);
     Prepared p = prepare(Stage::Evaluator, request, dir, false);
     std::vector<fs::path> written;
-    if (trainTextTokenizerIfAbsent(request, dir, p)) written.push_back(dir.file(model::ModelPart::TextTokenizer));
+    if (trainTextTokenizerIfAbsent(request, dir, captionsOf(p.data.train))) written.push_back(dir.file(model::ModelPart::TextTokenizer));
     if (p.statsComputed) written.push_back(dir.file(model::ModelPart::Stats));
     model::EvaluatorConfig defaults;
     defaults.motionDim = p.codec->layout().essentialDim();

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "engine/model/ModelDirectory.h"
+#include "engine/model/TensorIO.h"
 #include "engine/train/TokenizerTrainer.h"
 #include "engine/util/Error.h"
 
@@ -25,7 +27,7 @@ model::MotionTokenizer frozen(model::MotionTokenizer tokenizer) {
 
 TransformerTrainer::TransformerTrainer(const model::TransformerConfig& config, model::MotionTokenizer tokenizer,
                                        model::TextEncoder textEncoder, const TrainingData& data, const TrainingOptions& options,
-                                       ReplayClips replay)
+                                       ReplayClips replay, CropSets crops)
     : transformer_(nullptr),
       tokenizer_(frozen(std::move(tokenizer))),
       textEncoder_(std::move(textEncoder)),
@@ -33,7 +35,10 @@ TransformerTrainer::TransformerTrainer(const model::TransformerConfig& config, m
       val_(data.val, tokenizerBatcherOptions(tokenizer_->config(), options, options.seed ^ kValidationSeed), "val"),
       batchSize_(options.batchSize),
       validationBatches_(options.validationBatches),
+      crops_(crops),
       validationSeed_(options.seed ^ kValidationSeed) {
+    if ((crops.train == nullptr) != (crops.val == nullptr)) throw Error("transformer trainer: give both train and val crops, or neither");
+    if (crops.train && replay.clips) throw Error("transformer trainer: replay is not available with token crops");
     const model::TokenizerConfig& t = tokenizer_->config();
     requireMatch(config.layout.scales == t.scales, "scales", "the tokenizer's scales");
     requireMatch(config.layout.maxLatent == t.layout().maxLatent, "max_latent",
@@ -69,38 +74,67 @@ nlohmann::json TransformerTrainer::config() const {
     return {{"transformer", model::toJson(transformer_->config())}, {"text_encoder", textEncoder_->config().toJson()}};
 }
 
-std::pair<torch::Tensor, torch::Tensor> TransformerTrainer::tokensOf(const MotionBatch& batch) {
+TokenBatch TransformerTrainer::tokensOf(const MotionBatch& batch) {
     const model::TokenizerConfig& t = tokenizer_->config();
-    const torch::Tensor tokens = model::flattenTokens(tokenizer_->encode(batch.features, batch.lengths), transformer_->config().layout);
-    return {tokens, torch::div(batch.lengths, t.downFactor(), "floor")};
+    TokenBatch out;
+    out.tokens = model::flattenTokens(tokenizer_->encode(batch.features, batch.lengths), transformer_->config().layout);
+    out.latentLengths = torch::div(batch.lengths, t.downFactor(), "floor");
+    out.captions = batch.captions;
+    return out;
 }
 
-model::TrainingLoss TransformerTrainer::lossOf(const MotionBatch& batch, torch::Generator& generator) {
-    const auto [tokens, latentLengths] = tokensOf(batch);
+model::TrainingLoss TransformerTrainer::lossOf(const TokenBatch& batch, torch::Generator& generator, bool withText) {
     const model::TextFeatures text = textEncoder_->encode(batch.captions);
-    return transformer_->trainingLoss(tokens, latentLengths, text.features, text.padding, generator);
+    const torch::Tensor features = withText ? text.features : torch::zeros_like(text.features);
+    return transformer_->trainingLoss(batch.tokens, batch.latentLengths, features, text.padding, generator);
+}
+
+TokenBatch TransformerTrainer::validationBatch(int index) {
+    return crops_.val ? crops_.val->batch(index, batchSize_) : tokensOf(val_.batch(index, batchSize_));
 }
 
 StepLoss TransformerTrainer::trainStep(int64_t step, uint64_t stepSeed) {
     torch::Generator generator = at::detail::createCPUGenerator(stepSeed);
-    const MotionBatch batch = replay_ ? joinBatches(train_.batch(step, batchSize_ - replayRows_), replay_->batch(step, replayRows_))
-                                      : train_.batch(step, batchSize_);
+    const TokenBatch batch =
+        crops_.train ? crops_.train->batch(step, batchSize_)
+        : replay_    ? tokensOf(joinBatches(train_.batch(step, batchSize_ - replayRows_), replay_->batch(step, replayRows_)))
+                     : tokensOf(train_.batch(step, batchSize_));
     const model::TrainingLoss loss = lossOf(batch, generator);
     return {loss.loss, {{"accuracy", loss.accuracy}}};
 }
 
 Validation TransformerTrainer::validate() {
-    double loss = 0.0, accuracy = 0.0;
+    double loss = 0.0, lossWithoutText = 0.0, accuracy = 0.0;
     for (int i = 0; i < validationBatches_; ++i) {
-        torch::Generator generator = at::detail::createCPUGenerator(validationSeed_ + static_cast<uint64_t>(i));
-        const model::TrainingLoss l = lossOf(val_.batch(i, batchSize_), generator);
+        const TokenBatch batch = validationBatch(i);
+        const uint64_t seed = validationSeed_ + static_cast<uint64_t>(i);
+        torch::Generator generator = at::detail::createCPUGenerator(seed), same = at::detail::createCPUGenerator(seed);
+        const model::TrainingLoss l = lossOf(batch, generator);
         loss += l.loss.item<double>();
         accuracy += l.accuracy;
+        lossWithoutText += lossOf(batch, same, false).loss.item<double>();
     }
     Validation v;
     v.loss = loss / validationBatches_;
-    v.metrics = {{"accuracy", accuracy / validationBatches_}};
+    v.metrics = {{"accuracy", accuracy / validationBatches_},
+                 {"loss_without_text", lossWithoutText / validationBatches_},
+                 {"text_gap", (lossWithoutText - loss) / validationBatches_}};
     return v;
+}
+
+Validation validateSavedTransformer(const std::filesystem::path& modelDir, const FeatureClips& clips,
+                                    const TrainingOptions& options) {
+    const model::ModelDirectory dir(modelDir);
+    TrainingData data;
+    data.train = clips;
+    data.val = clips;
+    TransformerTrainer trainer(model::transformerConfigFromJson(dir.section("transformer"), dir.configFile().string() + ": transformer"),
+                               model::loadMotionTokenizer(dir), model::TextEncoder(model::TextEncoderImpl::load(modelDir)), data,
+                               options);
+    model::loadModule(*trainer.transformer(), dir.file(model::ModelPart::Transformer));
+    for (auto& module : trainer.modules()) module.second->eval();
+    torch::NoGradGuard noGrad;
+    return trainer.validate();
 }
 
 }  // namespace momask::train

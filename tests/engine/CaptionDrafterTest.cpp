@@ -68,6 +68,20 @@ void expectWellFormed(const std::vector<std::string>& captions, std::initializer
     }
 }
 
+// The verbs the drafter turns and raises with (several wordings per fact).
+bool saysTurn(const std::string& c) {
+    for (const char* verb : {"turns", "turn", "spins", "veers", "curves", "bears", "wheels", "drifts"})
+        if (data::containsWord(c, verb)) return true;
+    return data::containsPhrase(c, "changes direction") || data::containsPhrase(c, "swings around") ||
+           data::containsPhrase(c, "heads off");
+}
+
+bool saysRaise(const std::string& c) {
+    for (const char* verb : {"raises", "lifts"})
+        if (data::containsWord(c, verb)) return true;
+    return data::containsWord(c, "up") && (data::containsWord(c, "puts") || data::containsWord(c, "brings"));
+}
+
 }  // namespace
 
 TEST(CaptionDrafter, WalkThenTurnLeftSaysLeftTurnAndNothingAboutHands) {
@@ -75,10 +89,31 @@ TEST(CaptionDrafter, WalkThenTurnLeftSaysLeftTurnAndNothingAboutHands) {
     expectWellFormed(captions, {"right", "raises", "waves", "runs", "backward", "stands"});
     for (const std::string& c : captions) {
         EXPECT_TRUE(data::containsWord(c, "left") || data::containsWord(c, "counterclockwise")) << c;
-        EXPECT_TRUE(data::containsWord(c, "turns") || data::containsWord(c, "turn")) << c;
+        EXPECT_TRUE(saysTurn(c)) << c;
         EXPECT_TRUE(data::containsWord(c, "elderly") || data::containsWord(c, "old") || data::containsWord(c, "senior")) << c;
     }
     EXPECT_TRUE(anyContains(captions, "ninety"));
+}
+
+TEST(CaptionDrafter, CoreCaptionsSayTheEventsAloneInFewWords) {
+    const motion::Motion m = test::scriptedMotion(test::bandaiLikeCharacter(), walkThenTurn(-90.0f));
+    const auto captions = data::draftCaptions(m, {"walk-turn-right", "normal"}, 2, 7, 4);
+    ASSERT_EQ(captions.size(), 6u);
+    for (size_t i = 2; i < captions.size(); ++i) {
+        const std::string& c = captions[i];
+        EXPECT_LE(data::wordCount(c), 25) << c;
+        EXPECT_GE(data::wordCount(c), 4) << c;
+        EXPECT_TRUE(saysTurn(c)) << c;
+        EXPECT_TRUE(data::containsWord(c, "right") || data::containsWord(c, "clockwise")) << c;
+        EXPECT_FALSE(data::containsWord(c, "left")) << c;
+        EXPECT_FALSE(data::containsWord(c, "lasts") || data::containsWord(c, "upright")) << "a sentence about the whole clip: " << c;
+        EXPECT_TRUE(std::isupper(static_cast<unsigned char>(c.front()))) << c;
+        EXPECT_EQ(c.back(), '.') << c;
+    }
+    // The long ones come first and are unchanged by asking for short ones too.
+    EXPECT_EQ(std::vector<std::string>(captions.begin(), captions.begin() + 2),
+              data::draftCaptions(m, {"walk-turn-right", "normal"}, 2, 7));
+    EXPECT_EQ(std::set<std::string>(captions.begin(), captions.end()).size(), captions.size());
 }
 
 TEST(CaptionDrafter, MeasuredTurnWinsOverTheLabel) {
@@ -100,7 +135,7 @@ TEST(CaptionDrafter, RaiseAndWaveNamesTheRightHandOnly) {
     for (const std::string& c : captions) {
         EXPECT_TRUE(data::containsPhrase(c, "right hand") || data::containsPhrase(c, "right arm")) << c;
         EXPECT_TRUE(data::containsWord(c, "waves")) << c;
-        EXPECT_TRUE(data::containsWord(c, "raises")) << c;
+        EXPECT_TRUE(saysRaise(c)) << c;
     }
     EXPECT_TRUE(anyContains(captions, "second"));   // "after about a second"
     EXPECT_TRUE(anyContains(captions, "three"));    // "about three times"
@@ -136,7 +171,9 @@ TEST(CaptionDrafter, SpeedWordsFollowTheMeasuredSpeed) {
     const auto fast = captionsOf(run, {"walk", "normal"});
     expectWellFormed(fast, {"walks", "strolls", "shuffles", "left", "right"});
     for (const std::string& c : fast)
-        EXPECT_TRUE(data::containsWord(c, "runs") || data::containsWord(c, "races") || data::containsWord(c, "running")) << c;
+        EXPECT_TRUE(data::containsWord(c, "runs") || data::containsWord(c, "races") || data::containsWord(c, "running") ||
+                    data::containsWord(c, "dashes") || data::containsWord(c, "rushes"))
+            << c;
     MotionScript slow;
     slow.seconds = 5.0f;
     slow.walks = {{0.0f, 5.0f, 70.0f}};
@@ -158,7 +195,9 @@ TEST(CaptionDrafter, SidestepAndBackwardDirections) {
     const auto backward = captionsOf(back, {"walk-back", "sad"});
     expectWellFormed(backward, {"left", "right", "forward", "turns"});
     for (const std::string& c : backward)
-        EXPECT_TRUE(data::containsWord(c, "backward") || data::containsWord(c, "backwards")) << c;
+        EXPECT_TRUE(data::containsWord(c, "backward") || data::containsWord(c, "backwards") || data::containsWord(c, "retreats") ||
+                    data::containsPhrase(c, "backs up"))
+            << c;
 }
 
 TEST(CaptionDrafter, TurningAroundInPlace) {
@@ -251,11 +290,11 @@ TEST(CaptionDrafter, RealClipsNeverClaimWhatTheyDoNotMeasure) {
             // Each word needs its fact: "claim implies fact".
             EXPECT_TRUE(side[0] || !(data::containsWord(text, "left") || data::containsWord(text, "counterclockwise")));
             EXPECT_TRUE(side[1] || !(data::containsWord(text, "right") || data::containsWord(text, "clockwise")));
-            EXPECT_TRUE(f.leftHand.raised || f.rightHand.raised || !data::containsWord(text, "raises"));
+            EXPECT_TRUE(f.leftHand.raised || f.rightHand.raised || !saysRaise(text));
             EXPECT_TRUE(f.leftHand.waves || f.rightHand.waves || !data::containsWord(text, "waves"));
             for (const char* travel : {"walks", "runs", "jogs", "strolls", "sprints", "races"})
                 EXPECT_TRUE(f.locomotes || !data::containsWord(text, travel)) << travel;
-            EXPECT_TRUE(f.turn != data::Direction::None || !(data::containsWord(text, "turns") || data::containsWord(text, "spins")));
+            EXPECT_TRUE(f.turn != data::Direction::None || !saysTurn(text));
         }
     }
     EXPECT_GE(clips, 70);

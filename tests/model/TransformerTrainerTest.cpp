@@ -63,10 +63,10 @@ TEST(TransformerTrainer, OverfitsOneBatchAndTrainsTheTextEncoderJointly) {
     Fixture f;
     TransformerTrainer trainer(tinyTransformer(f.tokenizer->config(), 32), f.tokenizer, f.text, f.t.data, f.options);
     ASSERT_EQ(trainer.modules().size(), 2u);
-    const auto [tokens, latent] = trainer.tokensOf(trainer.batcher().batch(0, 4));
-    EXPECT_EQ(tokens.sizes(), (std::vector<int64_t>{4, 4 + 8 + 16}));
-    EXPECT_TRUE(torch::equal(latent, torch::full({4}, 16, torch::kInt64)));
-    EXPECT_GT(std::get<0>(torch::_unique(tokens)).numel(), 3);
+    const TokenBatch batch = trainer.tokensOf(trainer.batcher().batch(0, 4));
+    EXPECT_EQ(batch.tokens.sizes(), (std::vector<int64_t>{4, 4 + 8 + 16}));
+    EXPECT_TRUE(torch::equal(batch.latentLengths, torch::full({4}, 16, torch::kInt64)));
+    EXPECT_GT(std::get<0>(torch::_unique(batch.tokens)).numel(), 3);
     const torch::Tensor textBefore = f.text->encoder->embed_tokens->weight.clone();
 
     const TrainingOptions options = test::overfitOptions(150, 15);   // f.options' batch, clips and threads
@@ -79,6 +79,9 @@ TEST(TransformerTrainer, OverfitsOneBatchAndTrainsTheTextEncoderJointly) {
     EXPECT_LT(last, first / 3) << "first " << first << " last " << last;
     EXPECT_GT(snapshots[9].metrics.at("accuracy"), 0.6);
     EXPECT_TRUE(snapshots.back().valMetrics.count("accuracy"));
+    // Trained on its captions, the model scores worse with the text zeroed.
+    const double gap = snapshots.back().valMetrics.at("text_gap");
+    EXPECT_NEAR(gap, snapshots.back().valMetrics.at("loss_without_text") - snapshots.back().valLoss, 1e-6);
     EXPECT_FALSE(torch::equal(textBefore, f.text->encoder->embed_tokens->weight));
     EXPECT_FALSE(f.tokenizer->is_training());
 }
