@@ -7,7 +7,7 @@
 #       current default's MODEL.md records)
 # WORK_DIR gets the data, checkpoints and logs. Every stage stops cleanly at its time budget with a
 # checkpoint; re-running the script resumes each stage where it stopped (the transformer stage is
-# meant to run in chunks: TRANSFORMER_MINUTES per call, default 100). The finished parts are then
+# meant to run in chunks: TRANSFORMER_MINUTES per call, default 75). The finished parts are then
 # copied into assets/models/default.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -30,10 +30,10 @@ else
     stage tokenizer 900 40 '{"training": {"warmup_steps": 100, "validate_every": 300, "log_every": 25}}'
 fi
 # Crops of random length with captions drafted for each crop, content-balanced draws, a caption
-# vocabulary trained on those captions (engine/train/TokenCrops.h).
-stage transformer 4000 "${TRANSFORMER_MINUTES:-100}" '{"training": {"learning_rate": 3e-4, "warmup_steps": 200, "validate_every": 250, "log_every": 25},
+# vocabulary trained on those captions, batches of similar-length crops (engine/train/TokenCrops.h).
+stage transformer 3600 "${TRANSFORMER_MINUTES:-75}" '{"training": {"learning_rate": 3e-4, "warmup_steps": 200, "validate_every": 250, "log_every": 25},
     "text_tokenizer": {"vocab_size": 2000},
-    "crops": {"crops_per_clip": 4, "min_frames": 48, "expressive_captions": 2, "core_captions": 2, "balance_power": 0.5, "detail_share": 0.3}}'
+    "crops": {"crops_per_clip": 4, "min_frames": 48, "expressive_captions": 2, "core_captions": 2, "balance_power": 0.5, "detail_share": 0.3, "length_buckets": 4}}'
 [ "$only" = "--transformer-only" ] ||
     stage refiner 1500 6 '{"training": {"warmup_steps": 100, "validate_every": 500, "log_every": 50}}'
 

@@ -221,6 +221,8 @@ void addEvalCommands(CLI::App& app) {
     cmd->add_option("--seed", a.decoding.seed, "random seed");
     cmd->add_option("--steps", a.decoding.steps, "decoding steps L")->check(CLI::Range(1, 1000));
     cmd->add_option("--cfg", a.decoding.guidanceScale, "classifier-free guidance scale");
+    cmd->add_option("--choice-temperature", a.decoding.choiceTemperature, "Gumbel noise on which slots are fixed first (MaskGIT; 0 = the most confident)")
+        ->check(CLI::NonNegativeNumber);
     cmd->add_option("--threads", a.threads, "CPU threads (default: torch's)")->check(CLI::PositiveNumber);
     cmd->add_flag("--no-refine", a.noRefine, "skip the model's root refiner (judge the raw model)");
     cmd->add_option("--report", a.report, "write the verdicts as a Markdown table here");

@@ -1,5 +1,5 @@
 // momask generate "PROMPT" --seconds S [--seed N] [--steps K] [--cfg G] [--batch B] [--model DIR]
-//                 [--device cpu|cuda] [--threads T] [--temperature X] [--top-k-ratio R] [--no-refine] -o OUT.bvh
+//                 [--device cpu|cuda] [--threads T] [--temperature X] [--choice-temperature C] [--top-k-ratio R] [--no-refine] -o OUT.bvh
 // Prints each decoding step's per-scale progress; --batch B writes OUT_0.bvh .. OUT_{B-1}.bvh.
 // Ctrl-C stops after the current step and writes nothing.
 #include <atomic>
@@ -113,6 +113,8 @@ void addGenerateCommands(CLI::App& app) {
     cmd->add_option("--steps", a.decoding.steps, "decoding steps L")->check(CLI::Range(1, 1000));
     cmd->add_option("--cfg", a.decoding.guidanceScale, "classifier-free guidance scale (1 = conditional only)");
     cmd->add_option("--temperature", a.decoding.temperature, "sampling temperature (> 0)")->check(CLI::PositiveNumber);
+    cmd->add_option("--choice-temperature", a.decoding.choiceTemperature, "Gumbel noise on which slots are fixed first (MaskGIT; 0 = the most confident)")
+        ->check(CLI::NonNegativeNumber);
     cmd->add_option("--top-k-ratio", a.decoding.topKRatio, "drop this fraction of the least likely codes, in [0, 1)")
         ->check(CLI::Range(0.0, 0.999));
     cmd->add_option("--batch", a.batch, "motions to generate at once from the prompt")->check(CLI::Range(1, 256));

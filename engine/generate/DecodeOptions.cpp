@@ -13,6 +13,9 @@ void DecodeOptions::validate() const {
     if (!(temperature > 0.0) || !std::isfinite(temperature)) {
         throw Error("decode option 'temperature': must be > 0, got " + std::to_string(temperature));
     }
+    if (!(choiceTemperature >= 0.0) || !std::isfinite(choiceTemperature)) {
+        throw Error("decode option 'choice_temperature': must be >= 0, got " + std::to_string(choiceTemperature));
+    }
     if (!(topKRatio >= 0.0 && topKRatio < 1.0)) {
         throw Error("decode option 'top_k_ratio': must be in [0, 1), got " + std::to_string(topKRatio));
     }

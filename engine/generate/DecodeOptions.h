@@ -10,6 +10,7 @@ struct DecodeOptions {
     double guidanceScale = 4.0;  // s (released eval cfg 4; paper 5); 1 = conditional only
     double temperature = 1.0;    // > 0, divides the filtered logits before the Gumbel noise
     double topKRatio = 0.9;      // in [0, 1): keep the top ceil((1 - ratio) K) logits per slot
+    double choiceTemperature = 0.0;  // >= 0: Gumbel noise on the re-masking ranking (MaskGIT); 0 = greedy
     uint64_t seed = 100039;      // released eval seed
 
     void validate() const;  // throws momask::Error naming the option

@@ -140,9 +140,11 @@ DecodeResult MaskedDecoder::decode(const DecodeRequest& request, const ProgressC
                 torch::exp(topValues.gather(-1, choice).squeeze(-1) - logits.logsumexp(-1));  // softmax at prediction
 
             tokens = torch::where(remask, prediction, tokens);
-            const torch::Tensor score = torch::where(remask, confidence.to(torch::kFloat64),
-                                                     torch::full_like(confidence, kFixedScore, torch::kFloat64));
             if (step + 1 < options_.steps) {
+                const double noise = options_.choiceTemperature * (1.0 - times[static_cast<size_t>(step + 1)]);
+                torch::Tensor rank = torch::log(torch::clamp_min(confidence.to(torch::kFloat64), 1e-30));
+                if (noise > 0.0) rank = rank + noise * gumbelNoise(rank.sizes(), generator).to(torch::kFloat64);
+                const torch::Tensor score = torch::where(remask, rank, torch::full_like(rank, kFixedScore));
                 const torch::Tensor k =
                     model::maskCounts(torch::tensor(times[static_cast<size_t>(step + 1)], torch::kFloat64), freeCount);
                 remask = score.argsort(int64_t{1}).argsort(int64_t{1}) < k.unsqueeze(1);

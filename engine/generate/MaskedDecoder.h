@@ -8,6 +8,10 @@
 // for good. Prediction: guided logits u + s (c - u), keep the top ceil((1 - topKRatio) K) logits,
 // Gumbel-max sample with temperature; confidence = softmax of the unfiltered guided logits (no
 // temperature) at the prediction. The first step predicts every free slot, the last re-predicts one.
+// Re-masking ranks the slots by log(confidence) + c (1 - t') g, g ~ Gumbel(0, 1), c = choiceTemperature,
+// t' the next step's time (MaskGIT's choice temperature): with c > 0 the early steps fix a random
+// mix of likely slots instead of always the most confident ones, so samples of one prompt differ;
+// the noise fades to 0 at the last step. c = 0 ranks by confidence alone.
 //
 // Reproducible: every random number comes from a CPU generator seeded with options.seed.
 // The text keys/values are computed once per decode() (MaskedTransformer's TextContext).

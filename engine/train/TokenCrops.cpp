@@ -21,6 +21,11 @@ namespace {
 constexpr uint64_t kPlanStream = 0xC80F5ull, kBatchStream = 0xBA7C4ull;
 constexpr int kEncodeBatch = 64;
 
+struct Draw {
+    int64_t crop = 0;
+    std::string caption;
+};
+
 struct Planned {
     int clip = 0;
     int64_t start = 0, length = 0;
@@ -135,11 +140,11 @@ TokenCrops::TokenCrops(const FeatureClips& clips, const features::FeatureStats& 
 
 TokenBatch TokenCrops::batch(int64_t index, int batchSize) const {
     if (index < 0 || batchSize <= 0) throw Error("token crops: batch index must be >= 0 and batch size > 0");
-    data::SplitMix64 random(data::mix64(options_.seed ^ kBatchStream) ^ data::mix64(static_cast<uint64_t>(index) + 1));
-    std::vector<int64_t> chosen;
-    TokenBatch out;
-    out.latentLengths = torch::empty({batchSize}, torch::kInt64);
-    for (int b = 0; b < batchSize; ++b) {
+    const int64_t k = std::max(options_.lengthBuckets, 1);
+    const int64_t group = index / k;
+    data::SplitMix64 random(data::mix64(options_.seed ^ kBatchStream) ^ data::mix64(static_cast<uint64_t>(group) + 1));
+    std::vector<Draw> draws;
+    for (int64_t b = 0; b < k * batchSize; ++b) {
         const double u = random.uniform() * cumulative_.back();
         const size_t i = std::min(crops_.size() - 1, static_cast<size_t>(std::upper_bound(cumulative_.begin(), cumulative_.end(), u) -
                                                                          cumulative_.begin()));
@@ -147,9 +152,26 @@ TokenBatch TokenCrops::batch(int64_t index, int batchSize) const {
         std::string caption = crop.captions[static_cast<size_t>(random.next() % crop.captions.size())];
         if (crop.drafted && random.uniform() < options_.detailShare)
             caption = data::withDetail(caption, data::irrelevantDetail(random.next()), random.next());
-        chosen.push_back(static_cast<int64_t>(i));
-        out.latentLengths[b] = crop.latentLength;
-        out.captions.push_back(std::move(caption));
+        draws.push_back({static_cast<int64_t>(i), std::move(caption)});
+    }
+    int64_t run = 0;
+    if (k > 1) {
+        std::stable_sort(draws.begin(), draws.end(),
+                         [&](const Draw& a, const Draw& b) { return crops_[a.crop].latentLength < crops_[b.crop].latentLength; });
+        std::vector<int64_t> order(static_cast<size_t>(k));
+        std::iota(order.begin(), order.end(), 0);
+        for (int64_t j = k - 1; j > 0; --j) std::swap(order[static_cast<size_t>(j)], order[static_cast<size_t>(below(random, j + 1))]);
+        run = order[static_cast<size_t>(index % k)];
+    }
+
+    TokenBatch out;
+    out.latentLengths = torch::empty({batchSize}, torch::kInt64);
+    std::vector<int64_t> chosen;
+    for (int b = 0; b < batchSize; ++b) {
+        Draw& d = draws[static_cast<size_t>(run * batchSize + b)];
+        chosen.push_back(d.crop);
+        out.latentLengths[b] = crops_[static_cast<size_t>(d.crop)].latentLength;
+        out.captions.push_back(std::move(d.caption));
     }
     out.tokens = tokens_.index_select(0, torch::tensor(chosen, torch::kInt64));
     return out;

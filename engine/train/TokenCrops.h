@@ -20,6 +20,12 @@
 // walking backwards: 0.5 % of the clips) come every few batches; then a caption uniformly, and with
 // probability detailShare (drafted captions only) one irrelevant-detail sentence (IrrelevantDetail.h)
 // inserted into it.
+//
+// Length buckets: with lengthBuckets = k > 1, batches come in groups of k. Group g = index / k draws
+// k·B crops as above from (seed, g), sorts them by length and gives batch g·k + r the r-th run of B
+// of them, the runs in an order shuffled by (seed, g). Every crop keeps its weight, but a batch holds
+// crops of similar length, and the transformer computes up to the longest crop of a batch: with
+// k = 4, most batches no longer pay for one 10-s clip among 1.6-s crops.
 #include <cstdint>
 #include <map>
 #include <string>
@@ -40,6 +46,7 @@ struct TokenCropOptions {
     int coreCaptions = 2;          // short drafted captions per crop
     double balancePower = 0.5;     // weight of a crop = (crops with its content)^-balancePower; 0 = uniform
     double detailShare = 0.3;      // of the drafted captions drawn, with an irrelevant detail added
+    int lengthBuckets = 1;         // k: batches per group sorted by length (1 = no sorting)
     uint64_t seed = 1;
     int threads = 2;               // drafting threads
 };

@@ -221,12 +221,15 @@ TokenCropOptions cropOptions(const StageRequest& request, const model::ModelDire
     o.coreCaptions = f.getOr<int>("core_captions", o.coreCaptions);
     o.balancePower = f.getOr<double>("balance_power", o.balancePower);
     o.detailShare = f.getOr<double>("detail_share", o.detailShare);
+    o.lengthBuckets = f.getOr<int>("length_buckets", o.lengthBuckets);
     f.rejectUnknown();
+    if (o.lengthBuckets < 1) throw Error("--config crops: length_buckets must be >= 1");
     o.seed = options.seed;
     o.threads = options.threads;
     dir.setSection("transformer_crops", {{"crops_per_clip", o.cropsPerClip}, {"min_frames", o.minFrames},
                                          {"expressive_captions", o.expressiveCaptions}, {"core_captions", o.coreCaptions},
-                                         {"balance_power", o.balancePower}, {"detail_share", o.detailShare}});
+                                         {"balance_power", o.balancePower}, {"detail_share", o.detailShare},
+                                         {"length_buckets", o.lengthBuckets}});
     return o;
 }
 
@@ -289,6 +292,7 @@ StageReport transformerStage(const StageRequest& request, const model::ModelDire
         trainCrops = std::make_unique<TokenCrops>(p.data.train, p.data.stats, *p.codec, tokenizer, o, "train");
         o.seed ^= 0x7A11DA7Eull;
         o.detailShare = 0.0;
+        o.lengthBuckets = 1;
         valCrops = std::make_unique<TokenCrops>(p.data.val, p.data.stats, *p.codec, tokenizer, o, "val");
         note(request.console, "crops: %lld train (%lld clips too short), %lld val, tokens and captions in %.1f s; draws by content:%s",
              static_cast<long long>(trainCrops->size()), static_cast<long long>(trainCrops->droppedClips()),

@@ -155,6 +155,33 @@ TEST(MaskedDecoder, SameSeedSameTokensOtherSeedOtherTokens) {
     EXPECT_FALSE(first.equal(c.decode(f.request).tokens));
 }
 
+TEST(MaskedDecoder, ChoiceTemperatureVariesWhatIsFixedFirstButKeepsTheSchedule) {
+    Fixture f = makeFixture({8, 7, 5});
+    const int steps = 5;
+    DecodeOptions noisy = options(steps, 42);
+    noisy.choiceTemperature = 4.5;
+    MaskedDecoder greedy(f.model, options(steps, 42)), chooser(f.model, noisy);
+    DecodeResult greedyResult, noisyResult;
+    const auto greedySteps = decodeRecording(greedy, f.request, greedyResult);
+    const auto noisySteps = decodeRecording(chooser, f.request, noisyResult);
+    EXPECT_TRUE(noisyResult.tokens.equal(chooser.decode(f.request).tokens));   // still reproducible
+    EXPECT_FALSE(noisyResult.tokens.equal(greedyResult.tokens));
+    // The same number of slots is fixed after every step (ranked over all scales), not the same slots.
+    bool otherSlots = false;
+    for (int step = 0; step + 1 < steps; ++step) {
+        for (size_t b = 0; b < 3; ++b) {
+            const auto& g = greedySteps[static_cast<size_t>(step)]->prompts[b];
+            const auto& n = noisySteps[static_cast<size_t>(step)]->prompts[b];
+            EXPECT_DOUBLE_EQ(greedySteps[static_cast<size_t>(step)]->promptFraction(b),
+                             noisySteps[static_cast<size_t>(step)]->promptFraction(b));
+            for (size_t s = 0; s < g.scaleTokens.size(); ++s)
+                for (size_t i = 0; i < g.scaleTokens[s].size(); ++i)
+                    otherSlots |= (g.scaleTokens[s][i] >= 0) != (n.scaleTokens[s][i] >= 0);
+        }
+    }
+    EXPECT_TRUE(otherSlots);
+}
+
 TEST(MaskedDecoder, KeepsInpaintingTokensFixedFromTheStart) {
     Fixture f = makeFixture({8, 6});
     const model::TransformerConfig& config = f.model->config();
@@ -194,5 +221,8 @@ TEST(MaskedDecoder, RestoresTheTrainingFlagAndValidatesOptions) {
     EXPECT_THROW(MaskedDecoder(f.model, bad), Error);
     bad = options(3);
     bad.temperature = 0.0;
+    EXPECT_THROW(MaskedDecoder(f.model, bad), Error);
+    bad = options(3);
+    bad.choiceTemperature = -1.0;
     EXPECT_THROW(MaskedDecoder(f.model, bad), Error);
 }

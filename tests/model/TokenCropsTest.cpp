@@ -97,6 +97,28 @@ TEST(TokenCrops, DrawsAreBalancedByContent) {
     EXPECT_NEAR(uniform.contentShares().at("wave-right-hand"), 0.25, 1e-9);
 }
 
+// Share of the rows of batches [0, count) that are 64-frame crops (latent length 16).
+double longShare(const TokenCrops& crops, int64_t count) {
+    int64_t longRows = 0;
+    for (int64_t i = 0; i < count; ++i) longRows += crops.batch(i, 8).latentLengths.eq(16).sum().item<int64_t>();
+    return static_cast<double>(longRows) / static_cast<double>(8 * count);
+}
+
+TEST(TokenCrops, LengthBucketsGroupCropsOfSimilarLengthWithoutChangingTheDraws) {
+    Fixture f;
+    TokenCropOptions o = f.options(3);
+    const TokenCrops plain(f.labelled, f.t.data.stats, *f.t.codec, f.tokenizer, o);
+    o.lengthBuckets = 2;
+    const TokenCrops bucketed(f.labelled, f.t.data.stats, *f.t.codec, f.tokenizer, o);
+    for (int64_t g = 0; g < 20; ++g) {
+        const torch::Tensor a = bucketed.batch(2 * g, 8).latentLengths, b = bucketed.batch(2 * g + 1, 8).latentLengths;
+        EXPECT_TRUE(a.max().item<int64_t>() <= b.min().item<int64_t>() || b.max().item<int64_t>() <= a.min().item<int64_t>())
+            << "group " << g;   // unsorted, two thirds of the crops are 64 frames and nearly every batch mixes both
+    }
+    EXPECT_NEAR(longShare(bucketed, 200), longShare(plain, 200), 0.05);
+    EXPECT_TRUE(torch::equal(bucketed.batch(7, 8).tokens, bucketed.batch(7, 8).tokens));
+}
+
 TEST(TokenCrops, IrrelevantDetailGoesIntoDraftedCaptionsOnly) {
     Fixture f;
     TokenCropOptions o = f.options(1);
