@@ -21,9 +21,13 @@ namespace {
 constexpr uint64_t kPlanStream = 0xC80F5ull, kBatchStream = 0xBA7C4ull;
 constexpr int kEncodeBatch = 64;
 
+// One draw of a batch group: the crop and the random choices of its caption, which is written out
+// only for the draws of the batch asked for.
 struct Draw {
     int64_t crop = 0;
-    std::string caption;
+    uint64_t caption = 0;                  // index (mod the crop's caption count)
+    bool detail = false;                   // with an irrelevant-detail sentence
+    uint64_t detailSeed = 0, placeSeed = 0;
 };
 
 struct Planned {
@@ -148,11 +152,13 @@ TokenBatch TokenCrops::batch(int64_t index, int batchSize) const {
         const double u = random.uniform() * cumulative_.back();
         const size_t i = std::min(crops_.size() - 1, static_cast<size_t>(std::upper_bound(cumulative_.begin(), cumulative_.end(), u) -
                                                                          cumulative_.begin()));
-        const Crop& crop = crops_[i];
-        std::string caption = crop.captions[static_cast<size_t>(random.next() % crop.captions.size())];
-        if (crop.drafted && random.uniform() < options_.detailShare)
-            caption = data::withDetail(caption, data::irrelevantDetail(random.next()), random.next());
-        draws.push_back({static_cast<int64_t>(i), std::move(caption)});
+        Draw d{static_cast<int64_t>(i), random.next()};
+        d.detail = crops_[i].drafted && random.uniform() < options_.detailShare;
+        if (d.detail) {
+            d.placeSeed = random.next();
+            d.detailSeed = random.next();
+        }
+        draws.push_back(d);
     }
     int64_t run = 0;
     if (k > 1) {
@@ -168,10 +174,12 @@ TokenBatch TokenCrops::batch(int64_t index, int batchSize) const {
     out.latentLengths = torch::empty({batchSize}, torch::kInt64);
     std::vector<int64_t> chosen;
     for (int b = 0; b < batchSize; ++b) {
-        Draw& d = draws[static_cast<size_t>(run * batchSize + b)];
+        const Draw& d = draws[static_cast<size_t>(run * batchSize + b)];
+        const Crop& crop = crops_[static_cast<size_t>(d.crop)];
+        const std::string& caption = crop.captions[static_cast<size_t>(d.caption % crop.captions.size())];
         chosen.push_back(d.crop);
-        out.latentLengths[b] = crops_[static_cast<size_t>(d.crop)].latentLength;
-        out.captions.push_back(std::move(d.caption));
+        out.latentLengths[b] = crop.latentLength;
+        out.captions.push_back(d.detail ? data::withDetail(caption, data::irrelevantDetail(d.detailSeed), d.placeSeed) : caption);
     }
     out.tokens = tokens_.index_select(0, torch::tensor(chosen, torch::kInt64));
     return out;
