@@ -1,7 +1,10 @@
 // momask bench ...: speed measurements whose numbers go into docs/BENCHMARKS.md.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <fstream>
+#include <sstream>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -13,6 +16,7 @@
 #include "app/cli/Command.h"
 #include "engine/data/Clip.h"
 #include "engine/data/DatasetBuilder.h"
+#include "engine/features/FeatureCodec.h"
 #include "engine/generate/GenerationFlops.h"
 #include "engine/generate/Generator.h"
 #include "engine/generate/RandomModel.h"
@@ -53,6 +57,34 @@ void benchDataset(const std::string& root, const std::string& out, int loads) {
     std::printf("%-28s %10.3f  (best of %d, mean %.3f)\n", "load from cache", best, loads, total / loads);
     std::printf("%-28s %10.1fx\n", "speed-up", cold / best);
     std::printf("cache size %.1f MB\n", static_cast<double>(bytes) / 1e6);
+}
+
+// Parse of each BVH from memory (the file read once, outside the timing), then the feature codec's
+// encode + decode of the parsed motion on its own skeleton; best of `repeats` runs, in ms.
+void benchBvh(const std::vector<std::string>& files, int repeats) {
+    std::printf("%-40s %7s %7s %6s %10s %16s\n", "file", "frames", "joints", "MB", "parse ms", "encode+decode ms");
+    for (const std::string& file : files) {
+        std::ifstream in(file, std::ios::binary);
+        if (!in) throw Error(file + ": cannot open");
+        std::ostringstream bytes;
+        bytes << in.rdbuf();
+        const std::string text = bytes.str();
+        double parseBest = 1e30, codecBest = 1e30;
+        motion::Motion parsed = motion::parseBvh(text, file);
+        const features::FeatureCodec codec(parsed.skeleton());
+        for (int i = 0; i < repeats; ++i) {
+            auto start = std::chrono::steady_clock::now();
+            parsed = motion::parseBvh(text, file);
+            parseBest = std::min(parseBest, secondsSince(start) * 1e3);
+            start = std::chrono::steady_clock::now();
+            features::FeatureAnchor anchor;
+            const motion::Motion back = codec.decode(codec.encode(parsed, &anchor), parsed.fps(), &anchor);
+            codecBest = std::min(codecBest, secondsSince(start) * 1e3);
+            if (back.frameCount() != parsed.frameCount()) throw Error(file + ": the codec round trip lost frames");
+        }
+        std::printf("%-40s %7d %7d %6.2f %10.2f %16.2f\n", std::filesystem::path(file).filename().c_str(),
+                    parsed.frameCount(), parsed.jointCount(), text.size() / 1e6, parseBest, codecBest);
+    }
 }
 
 struct GenerateBenchArgs {
@@ -212,6 +244,13 @@ void addBenchCommands(CLI::App& app) {
     dataset->add_option("--out", out, "cache folder (overwritten)")->required();
     dataset->add_option("--loads", loads, "cache loads to time")->check(CLI::Range(1, 100));
     dataset->callback([] { benchDataset(root, out, loads); });
+
+    static std::vector<std::string> bvhFiles;
+    static int bvhRepeats = 5;
+    CLI::App* bvh = bench->add_subcommand("bvh", "BVH parse and feature encode + decode time of each file");
+    bvh->add_option("files", bvhFiles, "BVH files")->required()->check(CLI::ExistingFile);
+    bvh->add_option("--repeats", bvhRepeats, "timed runs of each file (the fastest is shown)")->check(CLI::Range(1, 1000));
+    bvh->callback([] { benchBvh(bvhFiles, bvhRepeats); });
 
     static GenerateBenchArgs g;
     CLI::App* gen = bench->add_subcommand(

@@ -1,6 +1,5 @@
 // BVH reader: channel orders, whitespace variants, position channels, carrier-root folding, speed.
 #include <algorithm>
-#include <chrono>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -208,16 +207,11 @@ TEST(BvhReader, FoldComposesCarrierAndChildChannels) {
     EXPECT_LT(rotationError(m.localRotation(0, 0), expected), 1e-6f);
 }
 
-TEST(BvhReader, ParsesFiveHundredBandaiFramesQuickly) {
+TEST(BvhReader, ReadsBackFiveHundredBandaiFramesItsWriterMade) {
+    // Speed is `momask bench bvh FILE` (docs/BENCHMARKS.md), not a timed test.
     const test::SyntheticCharacter c = test::bandaiLikeCharacter();
-    const std::string text = bandaiStyleBvh(test::walkingMotion(c, 500, 30.0f));
-    double best = 1e9;
-    for (int run = 0; run < 5; ++run) {
-        const auto start = std::chrono::steady_clock::now();
-        const Motion m = motion::parseBvh(text);
-        best = std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-        ASSERT_EQ(m.frameCount(), 500);
-    }
-    std::printf("[ timing ] 500 frames x 22 joints x 6 channels (%zu bytes): %.2f ms (best of 5)\n", text.size(), best);
-    EXPECT_LT(best, 10.0);
+    const motion::Motion walk = test::walkingMotion(c, 500, 30.0f);
+    const Motion m = motion::parseBvh(bandaiStyleBvh(walk));
+    ASSERT_EQ(m.frameCount(), 500);
+    expectSamePositions(m, walk, 1e-3f);
 }

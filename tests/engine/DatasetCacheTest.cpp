@@ -1,7 +1,3 @@
-#include <chrono>
-#include <ctime>
-#include <iostream>
-
 #include <gtest/gtest.h>
 
 #include "DatasetTestFixtures.h"
@@ -104,22 +100,14 @@ TEST(DatasetCache, TruncatedCorruptAndForeignFilesGiveClearErrors) {
     EXPECT_NE(errorReading(dir / "absent.bin").find("cannot open"), std::string::npos);
 }
 
-TEST(DatasetCache, LoadsThreeThousandClipsWellUnderTwoSeconds) {
-    // The size of the Bandai Namco data: ~3,000 clips, ~390 k frames of 21 joints.
+TEST(DatasetCache, LoadsThreeThousandClips) {
+    // The size of the Bandai Namco data: ~3,000 clips, ~390 k frames of 21 joints. Load time is
+    // `momask bench dataset` (docs/BENCHMARKS.md), not a timed test.
     const fs::path file = test::scratchDir() / "dataset.bin";
     writeDatasetCache(syntheticDataset(3000, 130), 1, file);
-    // CPU time (user + system: page faults count) rather than wall time, so that other jobs on a
-    // busy machine do not make the test flaky.
-    const auto start = std::chrono::steady_clock::now();
-    const std::clock_t cpuStart = std::clock();
     const Dataset loaded = readDatasetCache(file);
-    const double cpuSeconds = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ASSERT_EQ(loaded.clips.size(), 3000u);
     EXPECT_EQ(loaded.clips[2999].motion.frameCount(), 130);
-    std::cout << "[ timing   ] 3000 clips, 390000 frames, " << fs::file_size(file) / 1e6 << " MB: loaded in " << seconds
-              << " s (" << cpuSeconds << " s CPU)\n";
-    EXPECT_LT(cpuSeconds, 1.0);
 }
 
 }  // namespace

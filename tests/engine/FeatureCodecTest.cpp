@@ -1,6 +1,5 @@
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 
 #include "SyntheticMotion.h"
@@ -308,20 +307,4 @@ TEST(FeatureCodec, RejectsMismatchedInput) {
     EXPECT_THROW(codec.decode(rows, 30.0f), Error);
     rows.layout.joints = 20;
     EXPECT_THROW(codec.decode(rows, 30.0f), Error);
-}
-
-TEST(FeatureCodec, EncodeAndDecodeOf300FramesTakeAFewMilliseconds) {
-    const test::SyntheticCharacter c = test::bandaiLikeCharacter();
-    const FeatureCodec codec(c.skeleton);
-    const motion::Motion m = test::walkingMotion(c, 300, 30.0f);
-    const int repeats = 10;
-    const auto start = std::chrono::steady_clock::now();
-    for (int i = 0; i < repeats; ++i) {
-        FeatureAnchor anchor;
-        const motion::Motion back = codec.decode(codec.encode(m, &anchor), 30.0f, &anchor);
-        ASSERT_EQ(back.frameCount(), 300);
-    }
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / repeats;
-    std::printf("encode + decode of 300 frames x 21 joints: %.2f ms\n", ms);
-    EXPECT_LT(ms, 25.0) << "a few ms expected; generous for a loaded debug machine";
 }
