@@ -1,10 +1,10 @@
-// momask eval prompts CHECKS.json [--model DIR] [--samples N] [--seed S] [--steps K] [--cfg G] [--no-refine]
+// momask eval prompts CHECKS.json [--model DIR] [--samples N] [--seed S] [--steps K] [--cfg G] [--no-refine] [--no-plant-feet]
 //                                 [--report OUT.md] [--json OUT.json] [--bvh DIR]
 //   Generates every prompt of a check file (engine/eval/PromptCheck.h) N times and measures whether
 //   each motion does what the prompt says; prints the verdicts (every failing criterion with its
 //   measured value) and a table per category, and writes a Markdown report and/or the per-sample
-//   verdicts and facts as JSON. --no-refine skips the model's root refiner (the raw transformer +
-//   tokenizer output).
+//   verdicts and facts as JSON. --no-refine skips the model's root refiner and --no-plant-feet the
+//   foot planting (both: the raw transformer + tokenizer output).
 // momask eval tokenizer --data DATASET [--model DIR] [--split test|val|train]
 //   Reconstruction error of the model's motion tokenizer on a split, per prefix of its scales
 //   (engine/train/ReconstructionEvaluation.h).
@@ -37,7 +37,7 @@ namespace fs = std::filesystem;
 struct EvalPromptsArgs {
     std::string checks, model, report, json, bvhDir;
     int samples = 3, threads = 0;
-    bool noRefine = false;
+    bool noRefine = false, noPlantFeet = false;
     generate::DecodeOptions decoding;
 };
 
@@ -82,7 +82,7 @@ void runPrompts(const EvalPromptsArgs& a) {
     md << "| # | prompt | s | expected | obeyed | measured (first failing criterion, or sample 1) |\n"
        << "|---|---|---|---|---|---|\n";
     int obeyedMotions = 0, fullPrompts = 0, motions = 0;
-    bool refined = false;
+    bool refined = false, planted = false;
     eval::CategoryTallies tallies;
     nlohmann::json jsonChecks = nlohmann::json::array();
     const data::MotionFactsConfig factsConfig;
@@ -94,8 +94,10 @@ void runPrompts(const EvalPromptsArgs& a) {
         request.options.decoding = a.decoding;
         request.options.samplesPerPrompt = a.samples;
         request.options.refine = !a.noRefine;
+        request.options.plantFeet = !a.noPlantFeet;
         const generate::GenerationResult result = generator.generate(request);
         refined = refined || result.refined;
+        planted = planted || result.feetPlanted;
         nlohmann::json jsonSamples = nlohmann::json::array();
 
         int obeyed = 0;
@@ -149,7 +151,8 @@ void runPrompts(const EvalPromptsArgs& a) {
         std::ostringstream doc;
         doc << "Model `" << modelDir.string() << "`, " << a.samples << " samples per prompt, " << a.decoding.steps
             << " steps, guidance " << a.decoding.guidanceScale << ", seed " << a.decoding.seed
-            << (refined ? ", root refiner applied" : ", no root refiner") << ".\n\n"
+            << (refined ? ", root refiner applied" : ", no root refiner")
+            << (planted ? ", feet planted" : ", feet not planted") << ".\n\n"
             << md.str() << "\n" << categories << "\n" << summary << ".\n";
         writeFileAtomically(a.report, doc.str());
         std::printf("wrote %s\n", a.report.c_str());
@@ -169,6 +172,7 @@ void runPrompts(const EvalPromptsArgs& a) {
                                     {"guidance", a.decoding.guidanceScale},
                                     {"seed", a.decoding.seed},
                                     {"refined", refined},
+                                    {"feet_planted", planted},
                                     {"motions", motions},
                                     {"obeyed", obeyedMotions},
                                     {"prompts_fully_obeyed", fullPrompts},
@@ -204,6 +208,12 @@ void runTokenizer(const EvalTokenizerArgs& a) {
     for (const train::ScalePrefixError& e : r.prefixes)
         std::printf("%-24s %12.2f %14.2f %16.2f\n", ("coarsest " + std::to_string(e.scales)).c_str(), e.tokensPerSecond,
                     e.mpjpeCm, e.bodyMpjpeCm);
+    const train::GaitKept& g = r.gait;
+    std::printf("gait (all scales): of %d stepping clips %d still step, %d with feet planted; median foot skate "
+                "%.1f -> %.1f cm/s (%.1f planted), median speed %.2f -> %.2f m/s\n",
+                g.steppingClips, g.stillStepping, g.steppingPlanted, g.truthFootSkateCmPerSecond,
+                g.reconstructionFootSkateCmPerSecond, g.plantedFootSkateCmPerSecond, g.truthSpeedMetersPerSecond,
+                g.reconstructionSpeedMetersPerSecond);
 }
 
 }  // namespace
@@ -225,6 +235,7 @@ void addEvalCommands(CLI::App& app) {
         ->check(CLI::NonNegativeNumber);
     cmd->add_option("--threads", a.threads, "CPU threads (default: torch's)")->check(CLI::PositiveNumber);
     cmd->add_flag("--no-refine", a.noRefine, "skip the model's root refiner (judge the raw model)");
+    cmd->add_flag("--no-plant-feet", a.noPlantFeet, "skip foot planting from the model's contact dims (judge the raw model)");
     cmd->add_option("--report", a.report, "write the verdicts as a Markdown table here");
     cmd->add_option("--json", a.json, "write every sample's verdict and measured facts as JSON here");
     cmd->add_option("--bvh", a.bvhDir, "also write every motion here as promptI_S.bvh");

@@ -1,5 +1,5 @@
 // momask generate "PROMPT" --seconds S [--seed N] [--steps K] [--cfg G] [--batch B] [--model DIR]
-//                 [--device cpu|cuda] [--threads T] [--temperature X] [--choice-temperature C] [--top-k-ratio R] [--no-refine] -o OUT.bvh
+//                 [--device cpu|cuda] [--threads T] [--temperature X] [--choice-temperature C] [--top-k-ratio R] [--no-refine] [--no-plant-feet] -o OUT.bvh
 // Prints each decoding step's per-scale progress; --batch B writes OUT_0.bvh .. OUT_{B-1}.bvh.
 // Ctrl-C stops after the current step and writes nothing.
 #include <atomic>
@@ -33,7 +33,7 @@ struct GenerateArgs {
     std::string prompt, out, model, device = "cpu";
     double seconds = 0.0;
     int batch = 1, threads = 0;
-    bool noRefine = false;
+    bool noRefine = false, noPlantFeet = false;
     generate::DecodeOptions decoding;
 };
 
@@ -69,6 +69,7 @@ void run(const GenerateArgs& a) {
     request.options.decoding = a.decoding;
     request.options.samplesPerPrompt = a.batch;
     request.options.refine = !a.noRefine;
+    request.options.plantFeet = !a.noPlantFeet;
     const int frames = generator.framesFor(a.seconds);
     std::printf("%s: %d frames (%.2f s at %g fps), %d step%s, guidance %g, seed %llu%s\n", modelDir.c_str(), frames,
                 frames / loaded->fps(), static_cast<double>(loaded->fps()), a.decoding.steps, a.decoding.steps == 1 ? "" : "s",
@@ -90,11 +91,10 @@ void run(const GenerateArgs& a) {
         std::printf("wrote %s\n", path.c_str());
     }
     const generate::GenerationTimings& t = result.timings;
-    std::printf("time: text %.0f ms, transformer %.0f ms, decoding %.0f ms, refinement %s, total %.0f ms\n", t.textEncodingMs,
-                t.transformerMs, t.decodingMs,
-                result.refined ? (std::to_string(static_cast<int>(t.refinementMs + 0.5)) + " ms").c_str()
-                               : (loaded->hasRefiner() ? "off" : "none (the model has no refiner)"),
-                t.totalMs());
+    const std::string refiner = result.refined ? "root refiner" : loaded->hasRefiner() ? "root refiner off" : "no root refiner";
+    std::printf("time: text %.0f ms, transformer %.0f ms, decoding %.0f ms, %s and %s %.0f ms, total %.0f ms\n",
+                t.textEncodingMs, t.transformerMs, t.decodingMs, refiner.c_str(),
+                result.feetPlanted ? "foot planting" : "no foot planting", t.refinementMs, t.totalMs());
 }
 
 }  // namespace
@@ -120,6 +120,7 @@ void addGenerateCommands(CLI::App& app) {
     cmd->add_option("--batch", a.batch, "motions to generate at once from the prompt")->check(CLI::Range(1, 256));
     cmd->add_option("--threads", a.threads, "CPU threads (default: torch's)")->check(CLI::PositiveNumber);
     cmd->add_flag("--no-refine", a.noRefine, "skip the root refiner");
+    cmd->add_flag("--no-plant-feet", a.noPlantFeet, "skip foot planting (feet held where the model's contact dims say they are down)");
     cmd->callback([] { run(a); });
 }
 

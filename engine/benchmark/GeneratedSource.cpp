@@ -23,6 +23,7 @@ std::vector<torch::Tensor> GeneratedSource::generateRows(const std::vector<std::
         request.options.decoding.seed = seed + static_cast<uint64_t>(length);
         request.options.samplesPerPrompt = perText;
         request.options.refine = false;
+        request.options.plantFeet = false;
         const generate::GenerationResult result = generator_.generate(request);
         for (const generate::GeneratedMotion& g : result.motions)
             rows[members[static_cast<size_t>(g.prompt)] * static_cast<size_t>(perText) + static_cast<size_t>(g.sample)] =

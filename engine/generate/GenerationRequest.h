@@ -13,6 +13,8 @@ struct GenerationOptions {
     DecodeOptions decoding;     // steps L (16), guidance scale (4), temperature, top-k ratio, seed (spec §4)
     int samplesPerPrompt = 1;   // motions per prompt, all decoded in the same batch (>= 1)
     bool refine = true;         // apply the model's root refiner when it has one (spec §4.4)
+    bool plantFeet = true;      // hold each foot still where the model's own contact dims say it is down
+                                // (FootPlanter, two-bone IK on the legs), after the refiner
 
     void validate() const;      // throws momask::Error naming the option
 };
@@ -39,7 +41,8 @@ struct GenerationTimings {
     double textEncodingMs = 0.0;   // caption tokenizer + text encoder
     double transformerMs = 0.0;    // masked decoding: text keys/values + every step (both CFG branches)
     double decodingMs = 0.0;       // motion tokenizer decode + de-normalisation + FeatureCodec decode
-    double refinementMs = 0.0;     // re-extracting features + root refiner + decoding again (0 without)
+    double refinementMs = 0.0;     // re-extracting features + root refiner + decoding again, then foot
+                                   // planting (0 without either)
 
     double totalMs() const { return textEncodingMs + transformerMs + decodingMs + refinementMs; }
 };
@@ -55,6 +58,7 @@ struct GenerationResult {
     int stepsCompleted = 0;
     int frames = 0;                        // frames of every motion
     bool refined = false;                  // the root refiner was applied
+    bool feetPlanted = false;              // the feet were planted (GenerationOptions::plantFeet)
     std::vector<GeneratedMotion> motions;  // prompt-major (p0 s0, p0 s1, ..., p1 s0, ...); empty when cancelled
                                            // (inpainting: the whole clip per variant)
     GenerationTimings timings;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "engine/generate/InpaintComposer.h"
+#include "engine/timeline/FootPlanter.h"
 #include "engine/util/Error.h"
 
 namespace momask::generate {
@@ -91,8 +92,9 @@ DecodeRequest Generator::textRequest(const std::vector<std::string>& prompts, in
     return r;
 }
 
-std::vector<motion::Motion> Generator::motionsFromTokens(const torch::Tensor& tokens, int latentLength, int frames, bool refine,
-                                                         GenerationResult& result, const std::atomic<bool>* cancel) {
+std::vector<motion::Motion> Generator::motionsFromTokens(const torch::Tensor& tokens, int latentLength, int frames,
+                                                         const GenerationOptions& options, GenerationResult& result,
+                                                         const std::atomic<bool>* cancel) {
     model::MotionModel& m = *model_;
     const torch::Device device = m.device();
     const features::FeatureLayout layout = m.codec().layout();
@@ -107,26 +109,36 @@ std::vector<motion::Motion> Generator::motionsFromTokens(const torch::Tensor& to
     const torch::Tensor normalised = m.tokenizer()->decode(perScale, frameLengths).narrow(1, 0, frames);
     std::vector<features::FeatureRows> rows = rowsOf(normalised, layout);
     std::vector<motion::Motion> motions;
+    std::vector<timeline::FootFlags> contacts;
     for (features::FeatureRows& r : rows) {
         m.stats().denormalise(r);
         motions.push_back(m.codec().decode(r, m.fps()));
+        contacts.push_back(timeline::FootPlanter::contacts(r));
     }
     result.timings.decodingMs = millisecondsSince(start);
-    if (!refine || !m.hasRefiner()) return motions;
+    const bool refine = options.refine && m.hasRefiner();
+    if (!refine && !options.plantFeet) return motions;
     if (cancelled(cancel)) return {};
 
     start = Clock::now();
-    std::vector<features::FeatureRows> extracted;
-    for (const motion::Motion& motion : motions) {
-        extracted.push_back(m.codec().encode(motion));
-        m.stats().normalise(extracted.back());
+    if (refine) {
+        std::vector<features::FeatureRows> extracted;
+        for (const motion::Motion& motion : motions) {
+            extracted.push_back(m.codec().encode(motion));
+            m.stats().normalise(extracted.back());
+        }
+        std::vector<features::FeatureRows> refined = rowsOf(m.refiner()->refine(tensorOf(extracted, device)), layout);
+        for (size_t i = 0; i < refined.size(); ++i) {
+            m.stats().denormalise(refined[i]);
+            motions[i] = m.codec().decode(refined[i], m.fps());
+        }
+        result.refined = true;
     }
-    std::vector<features::FeatureRows> refined = rowsOf(m.refiner()->refine(tensorOf(extracted, device)), layout);
-    for (size_t i = 0; i < refined.size(); ++i) {
-        m.stats().denormalise(refined[i]);
-        motions[i] = m.codec().decode(refined[i], m.fps());
+    if (options.plantFeet) {
+        const timeline::FootPlanter planter(m.codec().skeleton());
+        for (size_t i = 0; i < motions.size(); ++i) planter.plant(motions[i], contacts[i]);
+        result.feetPlanted = true;
     }
-    result.refined = true;
     result.timings.refinementMs = millisecondsSince(start);
     return motions;
 }
@@ -142,7 +154,7 @@ std::vector<motion::Motion> Generator::decodeMotions(const DecodeRequest& reques
     result.stepsCompleted = decoded.stepsCompleted;
     std::vector<motion::Motion> motions;
     if (decoded.status == DecodeStatus::Completed && !cancelled(cancel))
-        motions = motionsFromTokens(decoded.tokens, latentLength, frames, options.refine, result, cancel);
+        motions = motionsFromTokens(decoded.tokens, latentLength, frames, options, result, cancel);
     if (motions.empty()) result.status = DecodeStatus::Cancelled;
     return motions;
 }

@@ -4,7 +4,12 @@
 //   prompts x samplesPerPrompt) -> MotionTokenizer::decode -> de-normalise (FeatureStats) ->
 //   FeatureCodec::decode (canonical placement: root starts at XZ = 0 facing +Z, floor at y = 0)
 //   -> optional root refiner (spec §4.4: re-extract features from the decoded motion, normalise,
-//   replace the root XZ velocity dims 1-2 with the refiner's prediction, de-normalise, decode again).
+//   replace the root XZ velocity dims 1-2 with the refiner's prediction, de-normalise, decode again)
+//   -> optional foot planting: each foot held where the tokenizer's decoded contact dims (> 0.5) say it
+//   is down, by two-bone IK on the legs (FootPlanter). The tokenizer reconstructs the body to ~4 cm but
+//   smears the stance: on the val split's stepping clips the median foot skate goes from 4 to 25 cm/s
+//   and only half still step; planted from their own contact dims, 69 of 72 step
+//   (`momask eval tokenizer`, docs/RESULTS.md).
 //
 // Runs on the calling thread (the app's worker); holds no global state. Progress: onStep gets an
 // immutable GenerationProgress after every decoding step (per-scale fixed fractions and tokens of
@@ -49,9 +54,10 @@ private:
     std::vector<motion::Motion> decodeMotions(const DecodeRequest& request, const GenerationOptions& options, int latentLength,
                                               int frames, GenerationResult& result, const ProgressCallback& onStep,
                                               const std::atomic<bool>* cancel);
-    // Decoded tokens [B, S] -> B motions of `frames` frames (canonical placement), refined when asked.
-    // Empty when cancelled before the refiner.
-    std::vector<motion::Motion> motionsFromTokens(const torch::Tensor& tokens, int latentLength, int frames, bool refine,
+    // Decoded tokens [B, S] -> B motions of `frames` frames (canonical placement), refined and with
+    // feet planted as `options` ask. Empty when cancelled before the refiner.
+    std::vector<motion::Motion> motionsFromTokens(const torch::Tensor& tokens, int latentLength, int frames,
+                                                  const GenerationOptions& options,
                                                   GenerationResult& result, const std::atomic<bool>* cancel);
 
     std::shared_ptr<model::MotionModel> model_;

@@ -26,7 +26,11 @@ FootFlags FootPlanter::contacts(const motion::Motion& m) const {
         flags[1].assign(m.frameCount(), false);
         return flags;
     }
-    const features::FeatureRows rows = codec_.encode(m);
+    return contacts(codec_.encode(m));
+}
+
+FootFlags FootPlanter::contacts(const features::FeatureRows& rows) {
+    FootFlags flags;
     for (int side = 0; side < 2; ++side) {
         flags[side].resize(rows.frames);
         for (int t = 0; t < rows.frames; ++t) flags[side][t] = rows.row(t)[rows.layout.contactOffset() + side * 2] > 0.5f;

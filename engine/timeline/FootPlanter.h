@@ -30,6 +30,9 @@ public:
 
     // Ankle contact flags of a motion on this skeleton (at least 2 frames).
     FootFlags contacts(const motion::Motion& motion) const;
+    // Ankle contact flags read from feature rows' contact dims (> 0.5), de-normalised: the codec's own
+    // measurement for encoded rows, the model's prediction for generated ones.
+    static FootFlags contacts(const features::FeatureRows& rows);
     // Plants the marked runs (see above); returns the number of foot-frames solved (held + easing).
     int plant(motion::Motion& motion, const FootFlags& plant, int easeFrames = 4) const;
     // Ankle joint index of a side (0 = left, 1 = right).

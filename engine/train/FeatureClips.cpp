@@ -121,15 +121,19 @@ FeatureClips prepareSplit(const data::Dataset& dataset, data::Split split, const
     return normalised(dataset, indices, rows, stats, uncaptioned);
 }
 
-motion::Motion decodeNormalisedRows(const torch::Tensor& rows, const features::FeatureStats& stats,
-                                    const features::FeatureCodec& codec) {
+features::FeatureRows denormalisedRows(const torch::Tensor& rows, const features::FeatureStats& stats) {
     const torch::Tensor cpu = rows.to(torch::kCPU, torch::kFloat32).contiguous();
     features::FeatureRows r;
     r.layout = stats.layout();
     r.frames = static_cast<int>(cpu.size(0));
     r.values.assign(cpu.data_ptr<float>(), cpu.data_ptr<float>() + cpu.numel());
     stats.denormalise(r);
-    return codec.decode(r, data::kDatasetFps);
+    return r;
+}
+
+motion::Motion decodeNormalisedRows(const torch::Tensor& rows, const features::FeatureStats& stats,
+                                    const features::FeatureCodec& codec) {
+    return codec.decode(denormalisedRows(rows, stats), data::kDatasetFps);
 }
 
 }  // namespace momask::train

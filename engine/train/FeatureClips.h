@@ -47,6 +47,8 @@ TrainingData prepareTrainingData(const data::Dataset& dataset, const features::F
 FeatureClips prepareSplit(const data::Dataset& dataset, data::Split split, const features::FeatureCodec& codec,
                           const features::FeatureStats& stats, int workers = 2);
 
+// Normalised rows [m, D] (any device) -> their de-normalised values.
+features::FeatureRows denormalisedRows(const torch::Tensor& rows, const features::FeatureStats& stats);
 // Normalised rows [m, D] (any device) -> the motion FeatureCodec decodes from their de-normalised
 // values, at the dataset's 30 fps, in canonical placement.
 motion::Motion decodeNormalisedRows(const torch::Tensor& rows, const features::FeatureStats& stats,

@@ -3,7 +3,9 @@
 #include <algorithm>
 
 #include "engine/data/Clip.h"
+#include "engine/data/MotionFacts.h"
 #include "engine/features/RoundTrip.h"
+#include "engine/timeline/FootPlanter.h"
 
 namespace momask::train {
 
@@ -13,6 +15,36 @@ motion::Motion rootAtOrigin(motion::Motion m) {
     for (int t = 0; t < m.frameCount(); ++t) m.rootPosition(t) = glm::vec3(0.0f);
     return m;
 }
+
+double median(std::vector<double> values) {
+    if (values.empty()) return 0.0;
+    const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+    std::nth_element(values.begin(), middle, values.end());
+    return *middle;
+}
+
+// Per-clip gait facts of the stepping clips, reduced to GaitKept's medians at the end.
+struct GaitSamples {
+    int stillStepping = 0, steppingPlanted = 0;
+    std::vector<double> truthSkate, guessSkate, plantedSkate, truthSpeed, guessSpeed;
+
+    void add(const motion::Motion& truth, const motion::Motion& guess, const motion::Motion& planted) {
+        const data::MotionFacts t = data::analyseMotion(truth);
+        if (!t.stepping) return;
+        const data::MotionFacts g = data::analyseMotion(guess), p = data::analyseMotion(planted);
+        stillStepping += g.stepping ? 1 : 0;
+        steppingPlanted += p.stepping ? 1 : 0;
+        truthSkate.push_back(t.footSkateCmPerSecond);
+        guessSkate.push_back(g.footSkateCmPerSecond);
+        plantedSkate.push_back(p.footSkateCmPerSecond);
+        truthSpeed.push_back(t.meanSpeedMetersPerSecond());
+        guessSpeed.push_back(g.meanSpeedMetersPerSecond());
+    }
+    GaitKept summary() const {
+        return {static_cast<int>(truthSkate.size()), stillStepping, steppingPlanted, median(truthSkate), median(guessSkate),
+                median(plantedSkate), median(truthSpeed), median(guessSpeed)};
+    }
+};
 
 }  // namespace
 
@@ -28,6 +60,8 @@ ReconstructionReport evaluateReconstruction(model::MotionTokenizer& tokenizer, c
     ReconstructionReport report;
     report.prefixes.resize(static_cast<size_t>(scaleCount));
     int64_t latentSteps = 0;
+    GaitSamples gait;
+    const timeline::FootPlanter planter(codec.skeleton());
     for (const FeatureClip& clip : clips.clips) {
         const int64_t frames = std::min<int64_t>(clip.rows.size(0), config.maxFrames) / unit * unit;
         if (frames == 0) {
@@ -43,11 +77,16 @@ ReconstructionReport evaluateReconstruction(model::MotionTokenizer& tokenizer, c
         for (int k = 1; k <= scaleCount; ++k) {
             std::vector<torch::Tensor> prefix = tokens;
             for (int i = k; i < scaleCount; ++i) prefix[static_cast<size_t>(i)] = torch::full_like(tokens[static_cast<size_t>(i)], -1);
-            const torch::Tensor decoded = tokenizer->decode(prefix, lengths)[0];
-            const motion::Motion guess = decodeNormalisedRows(decoded, stats, codec);
+            const features::FeatureRows decoded = denormalisedRows(tokenizer->decode(prefix, lengths)[0], stats);
+            const motion::Motion guess = codec.decode(decoded, data::kDatasetFps);
             ScalePrefixError& e = report.prefixes[static_cast<size_t>(k - 1)];
             e.mpjpeCm += features::comparePositions(truth, guess).meanCm;
             e.bodyMpjpeCm += features::comparePositions(truthBody, rootAtOrigin(guess)).meanCm;
+            if (k == scaleCount) {
+                motion::Motion planted = guess;
+                planter.plant(planted, timeline::FootPlanter::contacts(decoded));
+                gait.add(truth, guess, planted);
+            }
         }
         ++report.clips;
         report.seconds += static_cast<double>(frames) / data::kDatasetFps;
@@ -64,6 +103,7 @@ ReconstructionReport evaluateReconstruction(model::MotionTokenizer& tokenizer, c
             e.tokensPerSecond = tokensPerLatentStep * static_cast<double>(latentSteps) / report.seconds;
         }
     }
+    report.gait = gait.summary();
     return report;
 }
 

@@ -11,6 +11,12 @@
 //   mpjpeCm          mean world joint-position error (root drift included), centimetres
 //   bodyMpjpeCm      the same with both roots moved to the origin at every frame (pose only)
 // Both are means over clips of the per-clip mean over frames and joints.
+// Gait: of the clips whose own decode steps (MotionFacts::stepping: alternating landings, a walking
+// cadence, feet that do not skate), how many still step when decoded from all scales, and the
+// median over those clips of the foot skate and of the root's mean ground speed, truth beside
+// reconstruction; and the same with the reconstruction's feet planted where its own contact dims
+// say (FootPlanter, as generation does). A tokenizer that loses the steps caps every generated walk,
+// whatever the text.
 #include <vector>
 
 #include "engine/features/FeatureCodec.h"
@@ -27,11 +33,23 @@ struct ScalePrefixError {
     double bodyMpjpeCm = 0.0;
 };
 
+struct GaitKept {
+    int steppingClips = 0;                 // clips whose own decode steps
+    int stillStepping = 0;                 // of those, the ones whose reconstruction steps too
+    int steppingPlanted = 0;               // ... with its feet planted
+    double truthFootSkateCmPerSecond = 0;  // medians over the stepping clips (MotionFacts::footSkateCmPerSecond)
+    double reconstructionFootSkateCmPerSecond = 0;
+    double plantedFootSkateCmPerSecond = 0;
+    double truthSpeedMetersPerSecond = 0;  // medians of MotionFacts::meanSpeedMetersPerSecond
+    double reconstructionSpeedMetersPerSecond = 0;
+};
+
 struct ReconstructionReport {
     int clips = 0;                 // clips evaluated
     int skippedClips = 0;          // shorter than one frame unit
     double seconds = 0.0;          // motion evaluated, seconds
     std::vector<ScalePrefixError> prefixes;   // 1 .. scale count
+    GaitKept gait;                 // all scales decoded
 };
 
 // Runs `tokenizer` in eval mode, without gradients, one clip at a time on its device.

@@ -1,5 +1,5 @@
 // Text to motion end to end on a tiny random model directory: durations, progress, cancellation,
-// seeds, batches and the root refiner.
+// seeds, batches, the root refiner and foot planting.
 #include "engine/generate/Generator.h"
 
 #include <gtest/gtest.h>
@@ -11,6 +11,8 @@
 
 #include "GeneratorTestModel.h"
 #include "TestData.h"
+#include "engine/motion/ForwardKinematics.h"
+#include "engine/timeline/FootPlanter.h"
 #include "engine/util/Error.h"
 
 namespace momask::generate {
@@ -182,6 +184,7 @@ TEST_F(GeneratorTest, TheRefinerReplacesTheRootTrajectoryAndKeepsThePose) {
     Generator generator(model);
     GenerationRequest r = request({"a person walks in a circle."}, 2.0);
     r.options.refine = false;
+    r.options.plantFeet = false;
     const GenerationResult plain = generator.generate(r);
     EXPECT_FALSE(plain.refined);
     EXPECT_EQ(plain.timings.refinementMs, 0.0);
@@ -191,6 +194,51 @@ TEST_F(GeneratorTest, TheRefinerReplacesTheRootTrajectoryAndKeepsThePose) {
     const MotionDifference d = difference(plain.motions.at(0).motion, refined.motions.at(0).motion);
     EXPECT_LT(d.nonRootRotation, 1e-4);   // re-extracted features decode to the same joint rotations
     EXPECT_GT(d.rootXZ, 1e-3);            // the trajectory comes from the refiner's XZ velocity
+}
+
+TEST_F(GeneratorTest, PlantingHoldsAnklesStillAndChangesOnlyTheLegs) {
+    // The tiny model's contact dims decode to 1 everywhere: both feet down throughout.
+    const auto dir = test::writeTinyModel(test::scratchDir() / "planted");
+    const auto statsFile = model::ModelDirectory(dir).file(model::ModelPart::Stats);
+    const features::FeatureStats stats = features::FeatureStats::load(statsFile);
+    std::vector<float> mean = stats.mean(), stddev = stats.stddev();
+    for (int d = stats.layout().contactOffset(); d < stats.layout().dim(); ++d) {
+        mean[static_cast<size_t>(d)] = 1.0f;
+        stddev[static_cast<size_t>(d)] = 1e-3f;
+    }
+    features::FeatureStats(stats.layout(), mean, stddev, stats.frames()).save(statsFile);
+    model = std::make_shared<model::MotionModel>(model::MotionModel::load(dir));
+    Generator generator(model);
+    GenerationRequest r = request({"a person walks forward."}, 3.0);
+    r.options.refine = false;
+    r.options.plantFeet = false;
+    const GenerationResult raw = generator.generate(r);
+    EXPECT_FALSE(raw.feetPlanted);
+    r.options.plantFeet = true;
+    const GenerationResult planted = generator.generate(r);
+    EXPECT_TRUE(planted.feetPlanted);
+    const motion::Motion& a = raw.motions.at(0).motion;
+    const motion::Motion& b = planted.motions.at(0).motion;
+    const timeline::FootPlanter planter(model->codec().skeleton());
+    std::vector<bool> leg(static_cast<size_t>(a.jointCount()), false);
+    for (int side = 0; side < 2; ++side)
+        for (int j = planter.ankle(side), k = 0; k < 3; j = a.skeleton().parent(j), ++k) leg[static_cast<size_t>(j)] = true;
+    int held = 0;
+    for (int t = 0; t < a.frameCount(); ++t) {
+        EXPECT_LT(glm::length(a.rootPosition(t) - b.rootPosition(t)), 1e-5f) << t;
+        for (int j = 0; j < a.jointCount(); ++j)
+            if (!leg[static_cast<size_t>(j)]) EXPECT_GT(std::abs(glm::dot(a.localRotation(t, j), b.localRotation(t, j))), 1.0f - 1e-6f) << t << " " << j;
+        if (t == 0) continue;
+        const motion::GlobalPose before = motion::forwardKinematics(b, t - 1), now = motion::forwardKinematics(b, t);
+        const motion::GlobalPose rawBefore = motion::forwardKinematics(a, t - 1), rawNow = motion::forwardKinematics(a, t);
+        for (int side = 0; side < 2; ++side) {
+            const int ankle = planter.ankle(side);
+            const float moved = glm::length(now.positions[ankle] - before.positions[ankle]);
+            const float rawMoved = glm::length(rawNow.positions[ankle] - rawBefore.positions[ankle]);
+            if (moved < 1e-2f && rawMoved > 0.1f) ++held;   // still where the raw foot slid
+        }
+    }
+    EXPECT_GT(held, 0) << "no frame where planting held a sliding foot";
 }
 
 TEST_F(GeneratorTest, EmptyPromptsAndBadOptionsAreClearErrors) {

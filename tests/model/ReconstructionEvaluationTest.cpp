@@ -1,5 +1,5 @@
 // The tokenizer evaluation on a tiny random model: which clips count, the token rates of every
-// scale prefix, and errors that are exact where the answer is known.
+// scale prefix, errors that are exact where the answer is known, and the gait of a walking clip.
 #include "engine/train/ReconstructionEvaluation.h"
 
 #include <cmath>
@@ -8,6 +8,8 @@
 
 #include "GeneratorTestModel.h"
 #include "TestData.h"
+#include "engine/SteppingMotion.h"
+#include "engine/data/MotionFacts.h"
 #include "engine/model/MotionModel.h"
 
 namespace momask::train {
@@ -46,12 +48,37 @@ TEST(ReconstructionEvaluation, CountsWholeFrameUnitsAndEveryScalePrefix) {
     }
 }
 
+TEST(ReconstructionEvaluation, AWalkingClipIsJudgedByItsOwnStepsAndPlantingStopsTheSkate) {
+    model::MotionModel m = model::MotionModel::load(test::writeTinyModel(test::scratchDir() / "model"));
+    const motion::Motion walk = test::steppingMotion(test::bandaiLikeCharacter(), test::Gait{});   // 1.1 m/s, planted
+    features::FeatureRows rows = m.codec().encode(walk);
+    m.stats().normalise(rows);
+    FeatureClips clips;
+    clips.layout = m.codec().layout();
+    clips.clips.push_back(clipOf("walk", torch::from_blob(rows.values.data(), {rows.frames, rows.layout.dim()}).clone()));
+
+    const ReconstructionReport r = evaluateReconstruction(m.tokenizer(), clips, m.stats(), m.codec());
+    const int64_t evaluated = m.tokenizer()->config().maxFrames;   // the clip is cut to this
+    ASSERT_GT(clips.clips[0].rows.size(0), evaluated);
+    const data::MotionFacts truth =
+        data::analyseMotion(decodeNormalisedRows(clips.clips[0].rows.narrow(0, 0, evaluated), m.stats(), m.codec()));
+    ASSERT_TRUE(truth.stepping) << "the synthetic walk must step for this test to mean anything";
+    EXPECT_EQ(r.gait.steppingClips, 1);
+    EXPECT_NEAR(r.gait.truthFootSkateCmPerSecond, truth.footSkateCmPerSecond, 1e-3);
+    EXPECT_NEAR(r.gait.truthSpeedMetersPerSecond, truth.meanSpeedMetersPerSecond(), 1e-5);
+    EXPECT_LE(r.gait.stillStepping, 1);
+    EXPECT_LE(r.gait.steppingPlanted, 1);
+    EXPECT_LE(r.gait.plantedFootSkateCmPerSecond, r.gait.reconstructionFootSkateCmPerSecond + 1e-3);
+}
+
 TEST(ReconstructionEvaluation, AnEmptySplitGivesZerosNotNaNs) {
     model::MotionModel m = model::MotionModel::load(test::writeTinyModel(test::scratchDir() / "model"));
     FeatureClips none;
     none.layout = m.codec().layout();
     const ReconstructionReport r = evaluateReconstruction(m.tokenizer(), none, m.stats(), m.codec());
     EXPECT_EQ(r.clips, 0);
+    EXPECT_EQ(r.gait.steppingClips, 0);
+    EXPECT_EQ(r.gait.truthFootSkateCmPerSecond, 0.0);
     for (const ScalePrefixError& e : r.prefixes) {
         EXPECT_EQ(e.mpjpeCm, 0.0);
         EXPECT_EQ(e.tokensPerSecond, 0.0);
