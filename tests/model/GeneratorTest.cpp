@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "GeneratorTestModel.h"
@@ -31,6 +32,15 @@ protected:
         r.options.decoding.steps = steps;
         r.options.decoding.seed = 11;
         return r;
+    }
+    // `r` generated with the root refiner and foot planting both off, then again with `stage` on.
+    std::pair<GenerationResult, GenerationResult> offThenOn(GenerationRequest r, bool GenerationOptions::*stage) const {
+        Generator generator(model);
+        r.options.refine = false;
+        r.options.plantFeet = false;
+        GenerationResult off = generator.generate(r);
+        r.options.*stage = true;
+        return {std::move(off), generator.generate(r)};
     }
     std::shared_ptr<model::MotionModel> model;
 };
@@ -181,15 +191,9 @@ TEST_F(GeneratorTest, ABatchOfPromptsGivesOneMotionPerPromptAndSample) {
 }
 
 TEST_F(GeneratorTest, TheRefinerReplacesTheRootTrajectoryAndKeepsThePose) {
-    Generator generator(model);
-    GenerationRequest r = request({"a person walks in a circle."}, 2.0);
-    r.options.refine = false;
-    r.options.plantFeet = false;
-    const GenerationResult plain = generator.generate(r);
+    const auto [plain, refined] = offThenOn(request({"a person walks in a circle."}, 2.0), &GenerationOptions::refine);
     EXPECT_FALSE(plain.refined);
     EXPECT_EQ(plain.timings.refinementMs, 0.0);
-    r.options.refine = true;
-    const GenerationResult refined = generator.generate(r);
     EXPECT_TRUE(refined.refined);
     const MotionDifference d = difference(plain.motions.at(0).motion, refined.motions.at(0).motion);
     EXPECT_LT(d.nonRootRotation, 1e-4);   // re-extracted features decode to the same joint rotations
@@ -208,14 +212,8 @@ TEST_F(GeneratorTest, PlantingHoldsAnklesStillAndChangesOnlyTheLegs) {
     }
     features::FeatureStats(stats.layout(), mean, stddev, stats.frames()).save(statsFile);
     model = std::make_shared<model::MotionModel>(model::MotionModel::load(dir));
-    Generator generator(model);
-    GenerationRequest r = request({"a person walks forward."}, 3.0);
-    r.options.refine = false;
-    r.options.plantFeet = false;
-    const GenerationResult raw = generator.generate(r);
+    const auto [raw, planted] = offThenOn(request({"a person walks forward."}, 3.0), &GenerationOptions::plantFeet);
     EXPECT_FALSE(raw.feetPlanted);
-    r.options.plantFeet = true;
-    const GenerationResult planted = generator.generate(r);
     EXPECT_TRUE(planted.feetPlanted);
     const motion::Motion& a = raw.motions.at(0).motion;
     const motion::Motion& b = planted.motions.at(0).motion;
