@@ -315,3 +315,22 @@ TEST(PromptCheck, TheShippedCheckListHasMirroredTwinsForEverySidedPrompt) {
     }
     EXPECT_GE(twins, 30);
 }
+
+// The held-out list (written fresh on 2026-12-17, never tuned on): it parses, and for every sided
+// expectation as many prompts ask for the left as for the right (twins in other words).
+TEST(PromptCheck, TheHeldOutListAsksForLeftAsOftenAsRight) {
+    const auto checks = eval::readPromptChecks(test::assetsDir() / "prompts" / "held-out-2026-12-17.json");
+    ASSERT_EQ(checks.size(), 48u);
+    int turns = 0, hands = 0, waves = 0, sided = 0;
+    for (const eval::PromptCheck& c : checks) {
+        const auto side = [](auto value, auto left, auto right) { return value == left ? 1 : value == right ? -1 : 0; };
+        turns += side(c.expect.turn, data::Direction::Left, data::Direction::Right);
+        hands += side(c.expect.handUp, eval::Side::Left, eval::Side::Right);
+        waves += side(c.expect.waves, eval::Side::Left, eval::Side::Right);
+        sided += c.expect.turn == data::Direction::Left || c.expect.handUp == eval::Side::Left || c.expect.waves == eval::Side::Left;
+    }
+    EXPECT_EQ(turns, 0);
+    EXPECT_EQ(hands, 0);
+    EXPECT_EQ(waves, 0);
+    EXPECT_GE(sided, 10);
+}
