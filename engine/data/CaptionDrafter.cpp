@@ -38,6 +38,11 @@ private:
     uint64_t state_;
 };
 
+// "up over the head" -> "over the head": for verbs that already end in "up" ("put up", "bring up").
+std::string withoutLeadingUp(const std::string& level) {
+    return level.rfind("up ", 0) == 0 ? level.substr(3) : level;
+}
+
 // A verb in its base form and what follows it: {"walk", "forward about three meters"}.
 struct Verb {
     std::string verb, rest;
@@ -366,8 +371,9 @@ private:
             switch (k % 4) {
                 case 0: clause.push_back({"raise", joinNonEmpty({part, level, after}, " ")}); break;
                 case 1: clause.push_back({"lift", joinNonEmpty({part, level, after}, " ")}); break;
-                case 2: clause.push_back({"put", joinNonEmpty({part, "up", level, after}, " ")}); break;
-                default: clause.push_back({"bring", joinNonEmpty({part, "up", level, after}, " ")}); break;
+                // "puts the right hand up over the head", not "... up up over the head".
+                case 2: clause.push_back({"put", joinNonEmpty({part, "up", withoutLeadingUp(level), after}, " ")}); break;
+                default: clause.push_back({"bring", joinNonEmpty({part, "up", withoutLeadingUp(level), after}, " ")}); break;
             }
             if (h.waves) {
                 clause.push_back(waveVerb(h, g.pronoun, goodbye, k));

@@ -122,16 +122,7 @@ std::vector<motion::Motion> Generator::motionsFromTokens(const torch::Tensor& to
 
     start = Clock::now();
     if (refine) {
-        std::vector<features::FeatureRows> extracted;
-        for (const motion::Motion& motion : motions) {
-            extracted.push_back(m.codec().encode(motion));
-            m.stats().normalise(extracted.back());
-        }
-        std::vector<features::FeatureRows> refined = rowsOf(m.refiner()->refine(tensorOf(extracted, device)), layout);
-        for (size_t i = 0; i < refined.size(); ++i) {
-            m.stats().denormalise(refined[i]);
-            motions[i] = m.codec().decode(refined[i], m.fps());
-        }
+        refineRoots(motions);
         result.refined = true;
     }
     if (options.plantFeet) {
@@ -141,6 +132,21 @@ std::vector<motion::Motion> Generator::motionsFromTokens(const torch::Tensor& to
     }
     result.timings.refinementMs = millisecondsSince(start);
     return motions;
+}
+
+void Generator::refineRoots(std::vector<motion::Motion>& motions) {
+    model::MotionModel& m = *model_;
+    const features::FeatureLayout layout = m.codec().layout();
+    std::vector<features::FeatureRows> extracted;
+    for (const motion::Motion& motion : motions) {
+        extracted.push_back(m.codec().encode(motion));
+        m.stats().normalise(extracted.back());
+    }
+    std::vector<features::FeatureRows> refined = rowsOf(m.refiner()->refine(tensorOf(extracted, m.device())), layout);
+    for (size_t i = 0; i < refined.size(); ++i) {
+        m.stats().denormalise(refined[i]);
+        motions[i] = m.codec().decode(refined[i], m.fps());
+    }
 }
 
 std::vector<motion::Motion> Generator::decodeMotions(const DecodeRequest& request, const GenerationOptions& options, int latentLength,

@@ -60,6 +60,9 @@ private:
                                                   const GenerationOptions& options,
                                                   GenerationResult& result, const std::atomic<bool>* cancel);
 
+    // The root refiner's trajectory for each motion (features re-extracted, dims 1-2 replaced, decoded again).
+    void refineRoots(std::vector<motion::Motion>& motions);
+
     std::shared_ptr<model::MotionModel> model_;
 };
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <set>
+#include <sstream>
 
 #include "ScriptedMotion.h"
 #include "SyntheticMotion.h"
@@ -64,6 +65,9 @@ void expectWellFormed(const std::vector<std::string>& captions, std::initializer
         EXPECT_EQ(c.find(".."), std::string::npos) << c;
         EXPECT_TRUE(std::isupper(static_cast<unsigned char>(c.front()))) << c;
         EXPECT_EQ(c.back(), '.') << c;
+        std::istringstream tokens(c);
+        std::string previous;
+        for (std::string w; tokens >> w; previous = w) EXPECT_NE(w, previous) << "a doubled word in: " << c;
         for (const char* word : forbidden) EXPECT_FALSE(data::containsWord(c, word)) << "'" << word << "' in: " << c;
     }
 }

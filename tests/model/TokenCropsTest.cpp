@@ -50,7 +50,8 @@ TEST(TokenCrops, DraftsLongAndShortCaptionsPerCropAndEncodesItsTokensOnce) {
     ASSERT_EQ(captions.size(), 4u * 3u * 2u);
     for (size_t i = 0; i < captions.size(); i += 2) {   // per crop: the long caption, then the short one
         EXPECT_GE(data::wordCount(captions[i]), 30) << captions[i];
-        EXPECT_LT(data::wordCount(captions[i + 1]), data::wordCount(captions[i])) << captions[i + 1];
+        // A crop with many events says them all in both; the short one never adds words.
+        EXPECT_LE(data::wordCount(captions[i + 1]), data::wordCount(captions[i])) << captions[i] << "\n" << captions[i + 1];
     }
 
     const model::TokenLayout layout = f.tokenizer->config().layout();
