@@ -240,6 +240,8 @@ private:
         const Token timeToken = nextOnLine(timeKeyword, "the Frame Time in seconds after 'Frame Time:'");
         frameTime_ = number(timeToken, "Frame Time in seconds");
         if (!(frameTime_ > 0.0f)) throw errorAtToken(timeToken, "a positive Frame Time in seconds");
+        // Below a millisecond (above 1000 fps) is no capture rate, and 1e-39 would make the rate infinite.
+        if (frameTime_ < 0.001f) throw errorAtToken(timeToken, "a Frame Time of at least 0.001 s (1000 fps)");
         // The rest of the text must hold `frames` rows of channelCount_ values, each at least
         // 2 * channelCount_ - 1 characters ("0 0 ... 0"): reject impossible counts before allocating.
         const std::int64_t available = static_cast<std::int64_t>(end_ - p_);

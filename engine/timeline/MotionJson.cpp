@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <limits>
 
 #include "engine/util/Error.h"
 
@@ -16,6 +18,11 @@ float numberAt(const json& v, const std::string& where) {
     if (!v.is_number()) throw Error(where + ": expected a number, got " + std::string(v.type_name()));
     const double d = v.get<double>();
     if (!std::isfinite(d)) throw Error(where + ": the number is not finite");
+    if (std::abs(d) > std::numeric_limits<float>::max()) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%g", d);
+        throw Error(where + ": " + text + " is beyond the range of a 32-bit float");
+    }
     return static_cast<float>(d);
 }
 
@@ -102,7 +109,7 @@ motion::Motion motionFromJson(const json& v, const motion::Skeleton& skeleton, c
     if (!v.is_object()) throw Error(where + ": expected an object with \"fps\" and \"frames\"");
     if (!v.contains("fps")) throw Error(where + ".fps: missing");
     const float fps = numberAt(v["fps"], where + ".fps");
-    if (!(fps > 0.0f)) throw Error(where + ".fps: must be positive, got " + std::to_string(fps));
+    if (!(fps > 0.0f) || fps > 1000.0f) throw Error(where + ".fps: expected 0 < fps <= 1000, got " + std::to_string(fps));
     if (!v.contains("frames") || !v["frames"].is_array()) throw Error(where + ".frames: expected an array of frames");
     const json& frames = v["frames"];
     const int J = skeleton.jointCount();
@@ -120,7 +127,10 @@ motion::Motion motionFromJson(const json& v, const motion::Skeleton& skeleton, c
         m.rootPosition(ti) = {numberAt(f[0], at + "[0]"), numberAt(f[1], at + "[1]"), numberAt(f[2], at + "[2]")};
         for (int j = 0; j < J; ++j) {
             const size_t k = 3 + 4 * static_cast<size_t>(j);
-            const glm::quat q(numberAt(f[k], at), numberAt(f[k + 1], at), numberAt(f[k + 2], at), numberAt(f[k + 3], at));
+            glm::quat q(numberAt(f[k], at), numberAt(f[k + 1], at), numberAt(f[k + 2], at), numberAt(f[k + 3], at));
+            // Scaled by the largest component first, so that a huge quaternion's squared length cannot overflow.
+            const float largest = std::max({std::fabs(q.w), std::fabs(q.x), std::fabs(q.y), std::fabs(q.z)});
+            if (largest > 1.0f) q = q / largest;
             const float len = glm::length(q);
             if (!(len > 1e-6f)) throw Error(at + ": quaternion " + std::to_string(j) + " (joint '" + skeleton.joint(j).name + "') has zero length");
             m.localRotation(ti, j) = std::fabs(len - 1.0f) < 1e-6f ? q : q / len;

@@ -209,10 +209,14 @@ Project loadProject(const std::filesystem::path& file) {
     json v;
     try {
         v = json::parse(bytes);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {   // a syntax error, or a number beyond a double (1e400)
         throw Error(file.string() + ": not a valid project file (JSON: " + e.what() + ")");
     }
-    return projectFromJson(v, file.string());
+    try {
+        return projectFromJson(v, file.string());
+    } catch (const json::exception& e) {   // a JSON access the field checks did not foresee
+        throw Error(file.string() + ": not a valid project file (" + e.what() + ")");
+    }
 }
 
 }  // namespace momask::timeline

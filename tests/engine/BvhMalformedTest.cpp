@@ -145,6 +145,8 @@ TEST(BvhMalformed, AbsurdFrameCountIsRejectedBeforeAllocating) {
 TEST(BvhMalformed, ZeroOrNegativeFrameTime) {
     expectError(replaced(kValid, "0.0333333", "0"), 18, "expected a positive Frame Time in seconds, got '0'");
     expectError(replaced(kValid, "0.0333333", "-0.0333333"), 18, "expected a positive Frame Time in seconds, got '-0.0333333'");
+    expectError(replaced(kValid, "0.0333333", "1e-30"), 18, "expected a Frame Time of at least 0.001 s (1000 fps), got '1e-30'");
+    expectError(replaced(kValid, "0.0333333", "1e-39"), 18, "expected a Frame Time of at least 0.001 s (1000 fps), got '1e-39'");
     expectError(replaced(kValid, "Frame Time: 0.0333333", "Frame Time:"), 18, "expected the Frame Time in seconds after 'Frame Time:'");
     expectError(replaced(kValid, "Frames: 2", "Frames:"), 17, "expected the number of frames after 'Frames:'");
 }

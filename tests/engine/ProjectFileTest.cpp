@@ -144,12 +144,36 @@ TEST(ProjectFile, LoadErrorsNameTheFileAndTheField) {
     EXPECT_NE(e.find("clips[2]: timeline: clip 2"), std::string::npos) << e;
     EXPECT_NE(e.find("id is already used"), std::string::npos) << e;
 
+    // Finite doubles beyond a float, and quaternions whose squared length would overflow (issue 16).
+    e = loadErrorAfter([](nlohmann::json& j) { j["clips"][0]["motion"]["fps"] = 1e39; });
+    EXPECT_NE(e.find("clips[0].motion.fps: 1e+39 is beyond the range of a 32-bit float"), std::string::npos) << e;
+    e = loadErrorAfter([](nlohmann::json& j) { j["clips"][0]["motion"]["fps"] = 1e30 / 1e10; });
+    EXPECT_NE(e.find("clips[0].motion.fps: expected 0 < fps <= 1000"), std::string::npos) << e;
+    e = loadErrorAfter([](nlohmann::json& j) { j["clips"][0]["motion"]["frames"][0][0] = 1e39; });
+    EXPECT_NE(e.find("clips[0].motion.frames[0][0]: "), std::string::npos) << e;
+    EXPECT_NE(e.find("32-bit float"), std::string::npos) << e;
+
     const auto dir = test::scratchDir();
+    writeFileAtomically(dir / "huge-number.momask", "1e400");
+    e = test::errorOf([&] { loadProject(dir / "huge-number.momask"); });
+    EXPECT_NE(e.find("huge-number.momask: not a valid project file"), std::string::npos) << e;
     writeFileAtomically(dir / "broken.momask", "{\"format\": \"momask-project\", \"version\": 1, \"fps\": 3");
     e = test::errorOf([&] { loadProject(dir / "broken.momask"); });
     EXPECT_NE(e.find("broken.momask: not a valid project file"), std::string::npos) << e;
     e = test::errorOf([&] { loadProject(dir / "absent.momask"); });
     EXPECT_NE(e.find("absent.momask"), std::string::npos) << e;
+}
+
+TEST(ProjectFile, AHugeQuaternionIsNormalisedNotZeroed) {
+    Project p = sampleProject();
+    nlohmann::json j = projectToJson(p);
+    nlohmann::json& frame = j["clips"][0]["motion"]["frames"][0];
+    for (int k = 3; k < 7; ++k) frame[k] = 1e20;   // (1e20)^2 overflows a float
+    const Project back = projectFromJson(j, "huge.momask");
+    const glm::quat q = back.timeline.clips()[0].motion->localRotation(0, 0);
+    EXPECT_NEAR(glm::length(q), 1.0f, 1e-5f);
+    EXPECT_NEAR(q.w, 0.5f, 1e-5f);
+    EXPECT_NEAR(q.x, 0.5f, 1e-5f);
 }
 
 TEST(ProjectFile, AFailedSaveLeavesThePreviousFile) {
