@@ -11,6 +11,7 @@
 
 #include "engine/motion/ForwardKinematics.h"
 #include "engine/util/Error.h"
+#include "engine/util/Median.h"
 
 namespace momask::data {
 
@@ -117,12 +118,6 @@ float meanOf(const std::vector<float>& x, int first, int count) {
     float sum = 0.0f;
     for (int i = a; i < b; ++i) sum += x[i];
     return b > a ? sum / (b - a) : 0.0f;
-}
-
-float median(std::vector<float> x) {
-    if (x.empty()) return 0.0f;
-    std::nth_element(x.begin(), x.begin() + x.size() / 2, x.end());
-    return x[x.size() / 2];
 }
 
 // Maximal runs of true, runs separated by fewer than `maxGap` false frames merged, runs shorter

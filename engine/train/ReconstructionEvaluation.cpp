@@ -6,6 +6,7 @@
 #include "engine/data/MotionFacts.h"
 #include "engine/features/RoundTrip.h"
 #include "engine/timeline/FootPlanter.h"
+#include "engine/util/Median.h"
 
 namespace momask::train {
 
@@ -16,21 +17,18 @@ motion::Motion rootAtOrigin(motion::Motion m) {
     return m;
 }
 
-double median(std::vector<double> values) {
-    if (values.empty()) return 0.0;
-    const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-    std::nth_element(values.begin(), middle, values.end());
-    return *middle;
-}
-
 // Per-clip gait facts of the stepping clips, reduced to GaitKept's medians at the end.
 struct GaitSamples {
     int stillStepping = 0, steppingPlanted = 0;
     std::vector<double> truthSkate, guessSkate, plantedSkate, truthSpeed, guessSpeed;
 
-    void add(const motion::Motion& truth, const motion::Motion& guess, const motion::Motion& planted) {
+    // `decoded`: the reconstruction's de-normalised rows, whose contact dims say where to plant `guess`.
+    void add(const motion::Motion& truth, const motion::Motion& guess, const features::FeatureRows& decoded,
+             const timeline::FootPlanter& planter) {
         const data::MotionFacts t = data::analyseMotion(truth);
         if (!t.stepping) return;
+        motion::Motion planted = guess;
+        planter.plant(planted, timeline::FootPlanter::contacts(decoded));
         const data::MotionFacts g = data::analyseMotion(guess), p = data::analyseMotion(planted);
         stillStepping += g.stepping ? 1 : 0;
         steppingPlanted += p.stepping ? 1 : 0;
@@ -82,11 +80,7 @@ ReconstructionReport evaluateReconstruction(model::MotionTokenizer& tokenizer, c
             ScalePrefixError& e = report.prefixes[static_cast<size_t>(k - 1)];
             e.mpjpeCm += features::comparePositions(truth, guess).meanCm;
             e.bodyMpjpeCm += features::comparePositions(truthBody, rootAtOrigin(guess)).meanCm;
-            if (k == scaleCount) {
-                motion::Motion planted = guess;
-                planter.plant(planted, timeline::FootPlanter::contacts(decoded));
-                gait.add(truth, guess, planted);
-            }
+            if (k == scaleCount) gait.add(truth, guess, decoded, planter);
         }
         ++report.clips;
         report.seconds += static_cast<double>(frames) / data::kDatasetFps;
