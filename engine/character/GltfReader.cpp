@@ -5,6 +5,7 @@
 #include <cstring>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -17,6 +18,7 @@
 #include <tiny_gltf.h>
 
 #include "engine/util/AtomicFile.h"
+#include "engine/util/CheckedSize.h"
 #include "engine/util/Error.h"
 
 namespace momask::character {
@@ -73,6 +75,7 @@ int typeWidth(int type) {
 }
 
 // The bytes of buffer view `index` that hold `count` elements of `elementSize` bytes at `offset`, `stride` apart.
+// Every sum and product is checked: an offset near 2^64 must not wrap round into a small, "valid" size.
 const unsigned char* viewBytes(const tinygltf::Model& model, int index, size_t offset, size_t count, size_t elementSize,
                                size_t stride, const std::string& what) {
     if (index < 0 || index >= static_cast<int>(model.bufferViews.size())) throw bad(what + ": bufferView " + std::to_string(index) + " does not exist");
@@ -80,13 +83,14 @@ const unsigned char* viewBytes(const tinygltf::Model& model, int index, size_t o
     if (view.buffer < 0 || view.buffer >= static_cast<int>(model.buffers.size())) throw bad(what + ": buffer " + std::to_string(view.buffer) + " does not exist");
     const std::vector<unsigned char>& data = model.buffers[view.buffer].data;
     if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset)
-        throw bad(what + ": bufferView " + std::to_string(index) + " lies outside its buffer (" + std::to_string(data.size()) + " bytes)");
+        throw bad(what + ": bufferView " + std::to_string(index) + " (byteOffset " + std::to_string(view.byteOffset) + ", byteLength " +
+                  std::to_string(view.byteLength) + ") lies outside its buffer (" + std::to_string(data.size()) + " bytes)");
     if (count > 0) {
-        const size_t need = offset + stride * (count - 1) + elementSize;
-        if (stride > 0 && (count - 1) > (SIZE_MAX - offset - elementSize) / stride) throw bad(what + ": accessor too large");
-        if (need > view.byteLength)
-            throw bad(what + ": needs " + std::to_string(need) + " bytes of bufferView " + std::to_string(index) + ", which has " +
-                      std::to_string(view.byteLength));
+        const std::optional<uint64_t> need = checkedAdd(checkedAdd(offset, checkedMul(stride, count - 1)), elementSize);
+        if (!need || *need > view.byteLength)
+            throw bad(what + ": " + std::to_string(count) + " elements of " + std::to_string(elementSize) + " bytes, " + std::to_string(stride) +
+                      " apart from byteOffset " + std::to_string(offset) + ", need " + (need ? std::to_string(*need) : "more than 2^64") +
+                      " bytes of bufferView " + std::to_string(index) + ", which has " + std::to_string(view.byteLength));
     }
     return data.data() + view.byteOffset + offset;
 }

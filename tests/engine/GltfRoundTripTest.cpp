@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #define TINYGLTF_NO_STB_IMAGE
 #define TINYGLTF_NO_STB_IMAGE_WRITE
@@ -82,6 +83,58 @@ std::vector<float> floatsOf(const tinygltf::Model& model, int accessor) {
 }
 
 bool mentions(const std::string& message, const std::string& part) { return message.find(part) != std::string::npos; }
+
+std::string base64(const std::string& bytes) {
+    static const char digits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    for (size_t i = 0; i < bytes.size(); i += 3) {
+        const size_t n = std::min<size_t>(3, bytes.size() - i);   // bytes in this group
+        uint32_t word = 0;
+        for (size_t k = 0; k < 3; ++k) word = word << 8 | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
+        for (size_t k = 0; k < 4; ++k) out += k <= n ? digits[(word >> (18 - 6 * k)) & 63] : '=';
+    }
+    return out;
+}
+
+// A minimal skinned glTF made in code, for the malformed-file tests: node 0 holds a triangle whose
+// three vertices are wholly on skin joint 0; nodes 1..joints are the skin's joints, a parent chain.
+// One buffer (a data URI): bufferView 0 the positions (36 bytes), 1 the JOINTS_0 (unsigned bytes, 12),
+// 2 the WEIGHTS_0 (48); accessors 0, 1, 2 read them.
+nlohmann::json skinnedTriangle(int joints) {
+    std::string data;
+    const auto floats = [&](std::initializer_list<float> values) {
+        for (float v : values) data.append(reinterpret_cast<const char*>(&v), sizeof v);
+    };
+    floats({0, 0, 0, 1, 0, 0, 0, 1, 0});
+    data.append(12, '\0');
+    floats({1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0});
+    nlohmann::json nodes = nlohmann::json::array({{{"mesh", 0}, {"skin", 0}}});
+    nlohmann::json jointNodes = nlohmann::json::array();
+    for (int k = 1; k <= joints; ++k) {
+        nlohmann::json node = {{"name", "j" + std::to_string(k)}};
+        if (k < joints) node["children"] = {k + 1};
+        nodes.push_back(std::move(node));
+        jointNodes.push_back(k);
+    }
+    const auto view = [](int offset, int length) { return nlohmann::json{{"buffer", 0}, {"byteOffset", offset}, {"byteLength", length}}; };
+    const auto accessor = [](int bufferView, int componentType, const char* type) {
+        return nlohmann::json{{"bufferView", bufferView}, {"componentType", componentType}, {"count", 3}, {"type", type}};
+    };
+    return {{"asset", {{"version", "2.0"}}},
+            {"nodes", std::move(nodes)},
+            {"skins", {{{"joints", std::move(jointNodes)}}}},
+            {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"JOINTS_0", 1}, {"WEIGHTS_0", 2}}}}}}}}},
+            {"accessors", {accessor(0, 5126, "VEC3"), accessor(1, 5121, "VEC4"), accessor(2, 5126, "VEC4")}},
+            {"bufferViews", {view(0, 36), view(36, 12), view(48, 48)}},
+            {"buffers", {{{"byteLength", data.size()}, {"uri", "data:application/octet-stream;base64," + base64(data)}}}}};
+}
+
+// readGltf's error for `gltf` written as NAME.gltf ("(no error)" where it loads).
+std::string gltfError(const nlohmann::json& gltf, const std::string& name) {
+    const std::filesystem::path file = test::scratchDir() / (name + ".gltf");
+    writeFileAtomically(file, gltf.dump());
+    return test::errorOf([&] { character::readGltf(file); });
+}
 
 }  // namespace
 
@@ -229,6 +282,42 @@ TEST(GltfRoundTrip, BadFilesGiveErrorsNamingTheFile) {
     const std::string overrunMessage = test::errorOf([&] { character::readGltf(dir / "overrun.gltf"); });
     EXPECT_TRUE(mentions(overrunMessage, "overrun.gltf")) << overrunMessage;
     EXPECT_NE(overrunMessage, "(no error)");
+}
+
+TEST(GltfRoundTrip, TheSkinnedTriangleMadeInCodeLoads) {
+    const std::filesystem::path file = test::scratchDir() / "triangle.gltf";
+    writeFileAtomically(file, skinnedTriangle(2).dump());
+    const SkinnedMesh m = character::readGltf(file);
+    EXPECT_EQ(m.jointNames, (std::vector<std::string>{"j1", "j2"}));
+    EXPECT_EQ(m.vertexCount(), 3);
+    EXPECT_EQ(m.triangleCount(), 1);
+}
+
+// Issue 16: byte offsets near 2^64 wrapped the bounds sum round and the reader read outside the buffer.
+TEST(GltfRoundTrip, OffsetsNear2To64AreErrorsNotReadsOutsideTheBuffer) {
+    nlohmann::json gltf = skinnedTriangle(1);
+    gltf["accessors"][0]["byteOffset"] = 18446744073709551612ull;   // 2^64 - 4: the old bounds sum wrapped to 32
+    std::string e = gltfError(gltf, "accessor-offset");
+    EXPECT_TRUE(mentions(e, "accessor-offset.gltf: mesh 0 primitive 0 POSITION (accessor 0): 3 elements of 12 bytes")) << e;
+    EXPECT_TRUE(mentions(e, "byteOffset 18446744073709551612, need more than 2^64 bytes of bufferView 0, which has 36")) << e;
+
+    gltf = skinnedTriangle(1);
+    gltf["bufferViews"][2]["byteOffset"] = 18446744073709551600ull;
+    e = gltfError(gltf, "view-offset");
+    EXPECT_TRUE(mentions(e, "view-offset.gltf: mesh 0 primitive 0 WEIGHTS_0 (accessor 2): bufferView 2 (byteOffset 18446744073709551600")) << e;
+    EXPECT_TRUE(mentions(e, "lies outside its buffer (96 bytes)")) << e;
+
+    gltf = skinnedTriangle(1);
+    gltf["bufferViews"][2]["byteLength"] = 18446744073709551600ull;
+    e = gltfError(gltf, "view-length");
+    EXPECT_TRUE(mentions(e, "view-length.gltf: mesh 0 primitive 0 WEIGHTS_0 (accessor 2): bufferView 2")) << e;
+    EXPECT_TRUE(mentions(e, "lies outside its buffer (96 bytes)")) << e;
+
+    gltf = skinnedTriangle(1);
+    gltf["bufferViews"][0]["byteStride"] = 252;   // 2 * 252 + 12 bytes for 3 positions
+    e = gltfError(gltf, "stride");
+    EXPECT_TRUE(mentions(e, "stride.gltf: mesh 0 primitive 0 POSITION (accessor 0): 3 elements of 12 bytes, 252 apart")) << e;
+    EXPECT_TRUE(mentions(e, "need 516 bytes of bufferView 0, which has 36")) << e;
 }
 
 TEST(GltfRoundTrip, KhronosSkinnedSamplesLoad) {
