@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <functional>
-#include <map>
 #include <optional>
 #include <string>
+#include <unordered_map>
+#include <unordered_set>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -172,6 +172,74 @@ glm::mat4 scaled(glm::mat4 m, float s) {
     return m;
 }
 
+// Each node's parent (-1 for a root); a node listed as the child of two nodes is an error.
+std::vector<int> nodeParents(const tinygltf::Model& model) {
+    const int nodeCount = static_cast<int>(model.nodes.size());
+    std::vector<int> parent(nodeCount, -1);
+    for (int n = 0; n < nodeCount; ++n)
+        for (int c : model.nodes[n].children) {
+            if (c < 0 || c >= nodeCount) throw bad("node " + std::to_string(n) + " has a child " + std::to_string(c) + " that does not exist");
+            if (parent[c] >= 0) throw bad("node " + std::to_string(c) + " has two parents");
+            parent[c] = n;
+        }
+    return parent;
+}
+
+// The nodes, every parent before its children; a cycle is an error. A loop, not a recursion: a parent
+// chain of 25,000 nodes must not take 25,000 stack frames.
+std::vector<int> parentsFirst(const std::vector<int>& parent) {
+    const int nodeCount = static_cast<int>(parent.size());
+    std::vector<int> order;
+    order.reserve(nodeCount);
+    std::vector<char> state(nodeCount, 0);   // 0 = to do, 1 = on the current path, 2 = in `order`
+    std::vector<int> path;                   // from a node up to its first ancestor already in `order`
+    for (int start = 0; start < nodeCount; ++start) {
+        for (int n = start; n >= 0 && state[n] != 2; n = parent[n]) {
+            if (state[n] == 1) throw bad("node " + std::to_string(n) + " is its own ancestor");
+            state[n] = 1;
+            path.push_back(n);
+        }
+        for (auto it = path.rbegin(); it != path.rend(); ++it) {
+            state[*it] = 2;
+            order.push_back(*it);
+        }
+        path.clear();
+    }
+    return order;
+}
+
+// Depth-first from each root in turn, a joint's children in skin order (new index -> skin index).
+std::vector<int> depthFirst(const std::vector<int>& roots, const std::vector<std::vector<int>>& children) {
+    std::vector<int> order;
+    std::vector<int> stack(roots.rbegin(), roots.rend());
+    while (!stack.empty()) {
+        const int k = stack.back();
+        stack.pop_back();
+        order.push_back(k);
+        stack.insert(stack.end(), children[k].rbegin(), children[k].rend());
+    }
+    return order;
+}
+
+// Unique names (a renderer and an animation look joints up by name): a name already taken by an
+// earlier joint gets the suffix "_N", N from its joint index up, the first that no joint's name,
+// in the file or given here, uses ("a_2", "a", "a" -> "a_2", "a", "a_3").
+void makeNamesUnique(std::vector<std::string>& names) {
+    std::unordered_set<std::string> used(names.begin(), names.end());   // every name in the file, and every one given
+    std::unordered_set<std::string> claimed;                               // the names of the joints so far
+    std::unordered_map<std::string, size_t> nextSuffix;                    // per repeated name: where to go on trying
+    for (size_t j = 0; j < names.size(); ++j) {
+        if (claimed.insert(names[j]).second) continue;
+        size_t& n = nextSuffix[names[j]];
+        n = std::max(n, j);
+        std::string candidate;
+        do candidate = names[j] + "_" + std::to_string(n++);
+        while (!used.insert(candidate).second);
+        names[j] = candidate;
+        claimed.insert(candidate);
+    }
+}
+
 SkinnedMesh convert(const tinygltf::Model& model, const GltfReadOptions& options) {
     if (model.skins.empty()) throw bad("no skin (not a skinned character)");
     const tinygltf::Skin& skin = model.skins[0];
@@ -181,58 +249,33 @@ SkinnedMesh convert(const tinygltf::Model& model, const GltfReadOptions& options
     if (J > 65535) throw bad("skin 0 has " + std::to_string(J) + " joints, at most 65535 are supported");
 
     // Node parents and world transforms.
-    std::vector<int> parent(nodeCount, -1);
-    for (int n = 0; n < nodeCount; ++n)
-        for (int c : model.nodes[n].children) {
-            if (c < 0 || c >= nodeCount) throw bad("node " + std::to_string(n) + " has a child " + std::to_string(c) + " that does not exist");
-            if (parent[c] >= 0) throw bad("node " + std::to_string(c) + " has two parents");
-            parent[c] = n;
-        }
+    const std::vector<int> parent = nodeParents(model);
+    const std::vector<int> nodeOrder = parentsFirst(parent);
     std::vector<glm::mat4> world(nodeCount);
-    std::vector<int> state(nodeCount, 0);   // 0 = to do, 1 = in progress, 2 = done
-    std::function<void(int)> resolve = [&](int n) {
-        if (state[n] == 2) return;
-        if (state[n] == 1) throw bad("node " + std::to_string(n) + " is its own ancestor");
-        state[n] = 1;
-        glm::mat4 up(1.0f);
-        if (parent[n] >= 0) {
-            resolve(parent[n]);
-            up = world[parent[n]];
-        }
-        world[n] = up * nodeLocal(model.nodes[n]);
-        state[n] = 2;
-    };
-    for (int n = 0; n < nodeCount; ++n) resolve(n);
+    for (int n : nodeOrder) world[n] = parent[n] < 0 ? nodeLocal(model.nodes[n]) : world[parent[n]] * nodeLocal(model.nodes[n]);
 
-    // Skin joints, parents first.
-    std::map<int, int> skinIndexOfNode;
+    // Skin joints, parents first: a joint's parent is its nearest ancestor node that is a joint.
+    std::vector<int> skinIndexOfNode(nodeCount, -1);
     for (int k = 0; k < J; ++k) {
         const int n = skin.joints[k];
         if (n < 0 || n >= nodeCount) throw bad("skin 0 joint " + std::to_string(k) + " is node " + std::to_string(n) + ", which does not exist");
-        if (!skinIndexOfNode.emplace(n, k).second) throw bad("skin 0 lists node " + std::to_string(n) + " twice");
+        if (skinIndexOfNode[n] >= 0) throw bad("skin 0 lists node " + std::to_string(n) + " twice");
+        skinIndexOfNode[n] = k;
     }
+    std::vector<int> jointAbove(nodeCount, -1);   // per node: the skin index of its nearest joint ancestor
+    for (int n : nodeOrder)
+        if (const int p = parent[n]; p >= 0) jointAbove[n] = skinIndexOfNode[p] >= 0 ? skinIndexOfNode[p] : jointAbove[p];
     std::vector<int> skinParent(J, -1);
     std::vector<std::vector<int>> skinChildren(J);
     std::vector<int> roots;
     for (int k = 0; k < J; ++k) {
-        for (int n = parent[skin.joints[k]]; n >= 0; n = parent[n]) {
-            const auto it = skinIndexOfNode.find(n);
-            if (it != skinIndexOfNode.end()) {
-                skinParent[k] = it->second;
-                break;
-            }
-        }
+        skinParent[k] = jointAbove[skin.joints[k]];
         if (skinParent[k] < 0) roots.push_back(k);
         else skinChildren[skinParent[k]].push_back(k);
     }
-    std::vector<int> order;        // new index -> skin index
+    const std::vector<int> order = depthFirst(roots, skinChildren);   // new index -> skin index
     std::vector<int> newIndex(J, -1);
-    std::function<void(int)> visit = [&](int k) {
-        newIndex[k] = static_cast<int>(order.size());
-        order.push_back(k);
-        for (int c : skinChildren[k]) visit(c);
-    };
-    for (int r : roots) visit(r);
+    for (int j = 0; j < J; ++j) newIndex[order[j]] = j;
 
     SkinnedMesh mesh;
     std::vector<glm::mat4> fileIbm(J, glm::mat4(1.0f));   // skin order
@@ -253,13 +296,7 @@ SkinnedMesh convert(const tinygltf::Model& model, const GltfReadOptions& options
         restWorldFile[j] = world[node];
         mesh.restLocal.push_back(skinParent[k] < 0 ? world[node] : glm::inverse(world[skin.joints[skinParent[k]]]) * world[node]);
     }
-    // Unique names (a renderer and an animation look joints up by name).
-    for (int j = 0; j < J; ++j)
-        for (int i = 0; i < j; ++i)
-            if (mesh.jointNames[i] == mesh.jointNames[j]) {
-                mesh.jointNames[j] += "_" + std::to_string(j);
-                break;
-            }
+    makeNamesUnique(mesh.jointNames);
 
     // Primitives of every mesh node that uses skin 0.
     std::vector<glm::vec3> positions, normals, colors;

@@ -1,9 +1,14 @@
 // glTF 2.0 I/O: writeGlb -> readGltf round trips, the animation as tinygltf sees it, bad files,
 // and the Khronos skinned samples in ../shared/data/gltf-samples (skipped where absent).
+#include <chrono>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <fstream>
+#include <functional>
 #include <iostream>
+
+#include <pthread.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -127,6 +132,32 @@ nlohmann::json skinnedTriangle(int joints) {
             {"accessors", {accessor(0, 5126, "VEC3"), accessor(1, 5121, "VEC4"), accessor(2, 5126, "VEC4")}},
             {"bufferViews", {view(0, 36), view(36, 12), view(48, 48)}},
             {"buffers", {{{"byteLength", data.size()}, {"uri", "data:application/octet-stream;base64," + base64(data)}}}}};
+}
+
+// Runs `action` on a thread with a stack of `bytes` (a recursion per node or joint overflows a small
+// one), and rethrows what it throws.
+void onSmallStack(size_t bytes, const std::function<void()>& action) {
+    struct Job {
+        const std::function<void()>& action;
+        std::exception_ptr failure;
+    } job{action, nullptr};
+    const auto run = [](void* argument) -> void* {
+        Job& j = *static_cast<Job*>(argument);
+        try {
+            j.action();
+        } catch (...) {
+            j.failure = std::current_exception();
+        }
+        return nullptr;
+    };
+    pthread_attr_t attributes;
+    ASSERT_EQ(pthread_attr_init(&attributes), 0);
+    ASSERT_EQ(pthread_attr_setstacksize(&attributes, bytes), 0);
+    pthread_t thread;
+    ASSERT_EQ(pthread_create(&thread, &attributes, run, &job), 0);
+    pthread_join(thread, nullptr);
+    pthread_attr_destroy(&attributes);
+    if (job.failure) std::rethrow_exception(job.failure);
 }
 
 // readGltf's error for `gltf` written as NAME.gltf ("(no error)" where it loads).
@@ -318,6 +349,50 @@ TEST(GltfRoundTrip, OffsetsNear2To64AreErrorsNotReadsOutsideTheBuffer) {
     e = gltfError(gltf, "stride");
     EXPECT_TRUE(mentions(e, "stride.gltf: mesh 0 primitive 0 POSITION (accessor 0): 3 elements of 12 bytes, 252 apart")) << e;
     EXPECT_TRUE(mentions(e, "need 516 bytes of bufferView 0, which has 36")) << e;
+}
+
+// Issue 16: the node hierarchy was resolved by recursion, one stack frame per ancestor (a 25,000-node
+// chain overflowed the stack), and the joints were ordered by recursion and named uniquely in O(J^2).
+TEST(GltfRoundTrip, DeepHierarchiesLoadWithoutRecursion) {
+    nlohmann::json gltf = skinnedTriangle(25000);
+    gltf["skins"][0]["joints"] = {25000};   // one joint below 24,999 plain nodes
+    const std::filesystem::path dir = test::scratchDir();
+    writeFileAtomically(dir / "deep-nodes.gltf", gltf.dump());
+    SkinnedMesh deep;
+    onSmallStack(512 * 1024, [&] { deep = character::readGltf(dir / "deep-nodes.gltf"); });
+    EXPECT_EQ(deep.jointNames, (std::vector<std::string>{"j25000"}));
+
+    const int J = 65535;
+    writeFileAtomically(dir / "deep-joints.gltf", skinnedTriangle(J).dump());
+    const auto start = std::chrono::steady_clock::now();
+    SkinnedMesh chain;
+    onSmallStack(512 * 1024, [&] { chain = character::readGltf(dir / "deep-joints.gltf"); });
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cout << "a chain of " << J << " joints reads in " << seconds << " s\n";
+    EXPECT_LT(seconds, 3.0);   // linear (0.34 s); 8.9 s here while naming the joints was quadratic
+    ASSERT_EQ(chain.jointCount(), J);
+    for (int j = 0; j < J; ++j) ASSERT_EQ(chain.jointParents[j], j - 1) << j;
+    EXPECT_EQ(chain.jointNames.back(), "j65535");
+
+    gltf = skinnedTriangle(3);
+    gltf["nodes"][3]["children"] = {1};   // 1 -> 2 -> 3 -> 1
+    const std::string e = gltfError(gltf, "cycle");
+    EXPECT_TRUE(mentions(e, "cycle.gltf: node ") && mentions(e, " is its own ancestor")) << e;
+}
+
+// Issue 16: "a_2", "a", "a" became "a_2", "a", "a_2".
+TEST(GltfRoundTrip, RepeatedJointNamesBecomeUnique) {
+    const auto namesAfterReading = [](const std::vector<std::string>& names) {
+        nlohmann::json gltf = skinnedTriangle(static_cast<int>(names.size()));
+        for (size_t k = 0; k < names.size(); ++k) gltf["nodes"][k + 1]["name"] = names[k];
+        const std::filesystem::path file = test::scratchDir() / "names.gltf";
+        writeFileAtomically(file, gltf.dump());
+        return character::readGltf(file).jointNames;
+    };
+    using Names = std::vector<std::string>;
+    EXPECT_EQ(namesAfterReading({"a_2", "a", "a"}), (Names{"a_2", "a", "a_3"}));
+    EXPECT_EQ(namesAfterReading({"a", "a", "a_1", "a"}), (Names{"a", "a_2", "a_1", "a_3"}));
+    EXPECT_EQ(namesAfterReading({"b", "a", "b", "b_2", "b_3"}), (Names{"b", "a", "b_4", "b_2", "b_3"}));
 }
 
 TEST(GltfRoundTrip, KhronosSkinnedSamplesLoad) {
