@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <exception>
+#include <new>
 #include <optional>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
+#include <utility>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -95,6 +98,28 @@ const unsigned char* viewBytes(const tinygltf::Model& model, int index, size_t o
     return data.data() + view.byteOffset + offset;
 }
 
+// An accessor without a bufferView is zeros (then its sparse values): no bytes of the file back its
+// count, so it is capped instead (2^24 components, 128 MB as doubles; 1,048,576 MAT4).
+constexpr size_t kMaxZeroFilledComponents = size_t{1} << 24;
+
+// The bytes of accessor `a`'s elements and the distance between them, checked against its bufferView
+// before anything is allocated; {nullptr, 0} for a zero-filled accessor (no bufferView).
+std::pair<const unsigned char*, size_t> denseBytes(const tinygltf::Model& model, const tinygltf::Accessor& a, size_t elementSize, int width,
+                                                   const std::string& name) {
+    if (a.bufferView < 0) {
+        if (!fitsIn(a.count, static_cast<uint64_t>(width), kMaxZeroFilledComponents))
+            throw bad(name + ": count " + std::to_string(a.count) + " without a bufferView (zeros): at most " +
+                      std::to_string(kMaxZeroFilledComponents / width) + " such elements are read");
+        return {nullptr, 0};
+    }
+    if (a.bufferView >= static_cast<int>(model.bufferViews.size()))
+        throw bad(name + ": bufferView " + std::to_string(a.bufferView) + " does not exist");
+    const tinygltf::BufferView& view = model.bufferViews[a.bufferView];
+    const size_t stride = view.byteStride > 0 ? view.byteStride : elementSize;
+    if (stride < elementSize) throw bad(name + ": byteStride " + std::to_string(stride) + " is smaller than an element");
+    return {viewBytes(model, a.bufferView, a.byteOffset, a.count, elementSize, stride, name), stride};
+}
+
 AccessorData readAccessor(const tinygltf::Model& model, int index, const std::string& what) {
     if (index < 0 || index >= static_cast<int>(model.accessors.size()))
         throw bad(what + ": accessor " + std::to_string(index) + " does not exist");
@@ -105,32 +130,28 @@ AccessorData readAccessor(const tinygltf::Model& model, int index, const std::st
     out.width = typeWidth(a.type);
     const int size = componentSize(a.componentType);
     if (out.width == 0 || size == 0) throw bad(name + ": unsupported type or component type");
-    if (a.count > (size_t{1} << 28)) throw bad(name + ": implausible count " + std::to_string(a.count));
-    out.values.assign(a.count * out.width, 0.0);
     const size_t elementSize = static_cast<size_t>(size) * out.width;
-    if (a.bufferView >= 0) {
-        if (a.bufferView >= static_cast<int>(model.bufferViews.size()))
-            throw bad(name + ": bufferView " + std::to_string(a.bufferView) + " does not exist");
-        const tinygltf::BufferView& view = model.bufferViews[a.bufferView];
-        const size_t stride = view.byteStride > 0 ? view.byteStride : elementSize;
-        if (stride < elementSize) throw bad(name + ": byteStride " + std::to_string(stride) + " is smaller than an element");
-        const unsigned char* p = viewBytes(model, a.bufferView, a.byteOffset, a.count, elementSize, stride, name);
+    // Every size is checked against the bytes behind it first: only then is anything allocated.
+    const auto [p, stride] = denseBytes(model, a, elementSize, out.width, name);
+    const bool sparse = a.sparse.isSparse && a.sparse.count > 0;
+    const size_t n = sparse ? static_cast<size_t>(a.sparse.count) : 0;
+    const int indexSize = componentSize(a.sparse.indices.componentType);
+    const unsigned char *ip = nullptr, *vp = nullptr;
+    if (sparse) {
+        if (indexSize == 0 || a.sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) throw bad(name + ": bad sparse index type");
+        ip = viewBytes(model, a.sparse.indices.bufferView, static_cast<size_t>(std::max(a.sparse.indices.byteOffset, 0)), n, indexSize,
+                       indexSize, name + " sparse indices");
+        vp = viewBytes(model, a.sparse.values.bufferView, static_cast<size_t>(std::max(a.sparse.values.byteOffset, 0)), n, elementSize,
+                       elementSize, name + " sparse values");
+    }
+    out.values.assign(a.count * out.width, 0.0);
+    if (p)
         for (size_t i = 0; i < a.count; ++i)
             for (int c = 0; c < out.width; ++c) out.values[i * out.width + c] = readComponent(p + i * stride + c * size, a.componentType, a.normalized);
-    }
-    if (a.sparse.isSparse && a.sparse.count > 0) {
-        const size_t n = static_cast<size_t>(a.sparse.count);
-        const int indexSize = componentSize(a.sparse.indices.componentType);
-        if (indexSize == 0 || a.sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) throw bad(name + ": bad sparse index type");
-        const unsigned char* ip = viewBytes(model, a.sparse.indices.bufferView, static_cast<size_t>(std::max(a.sparse.indices.byteOffset, 0)), n,
-                                            indexSize, indexSize, name + " sparse indices");
-        const unsigned char* vp = viewBytes(model, a.sparse.values.bufferView, static_cast<size_t>(std::max(a.sparse.values.byteOffset, 0)), n,
-                                            elementSize, elementSize, name + " sparse values");
-        for (size_t s = 0; s < n; ++s) {
-            const size_t i = static_cast<size_t>(readComponent(ip + s * indexSize, a.sparse.indices.componentType, false));
-            if (i >= a.count) throw bad(name + ": sparse index " + std::to_string(i) + " out of range");
-            for (int c = 0; c < out.width; ++c) out.values[i * out.width + c] = readComponent(vp + s * elementSize + c * size, a.componentType, a.normalized);
-        }
+    for (size_t s = 0; s < n; ++s) {
+        const size_t i = static_cast<size_t>(readComponent(ip + s * indexSize, a.sparse.indices.componentType, false));
+        if (i >= a.count) throw bad(name + ": sparse index " + std::to_string(i) + " out of range");
+        for (int c = 0; c < out.width; ++c) out.values[i * out.width + c] = readComponent(vp + s * elementSize + c * size, a.componentType, a.normalized);
     }
     for (double v : out.values)
         if (!std::isfinite(v)) throw bad(name + ": value not finite");
@@ -441,37 +462,50 @@ SkinnedMesh convert(const tinygltf::Model& model, const GltfReadOptions& options
     return mesh;
 }
 
-}  // namespace
-
-SkinnedMesh readGltf(const std::filesystem::path& file, const GltfReadOptions& options) {
-    const std::string name = file.string();
-    if (!(options.centimetresPerUnit > 0.0f) || !std::isfinite(options.centimetresPerUnit))
-        throw errorAt(name, 0, "centimetresPerUnit must be positive");
-    const std::string bytes = readFileBytes(file);
-    if (bytes.size() > 0xFFFFFFF0u) throw errorAt(name, 0, "file too large for glTF");
+// The model in `bytes` (.glb or .gltf text; external buffers relative to `base`).
+tinygltf::Model parseModel(const std::string& bytes, const std::string& base) {
+    if (bytes.size() > 0xFFFFFFF0u) throw bad("file too large for glTF");
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(&skipImage, nullptr);
     tinygltf::Model model;
     std::string err, warn;
-    const std::string base = file.parent_path().string();
     const bool binary = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
     bool ok = false;
     try {
         ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
                                                   static_cast<unsigned int>(bytes.size()), base)
                     : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()), base);
+    } catch (const std::bad_alloc&) {
+        throw;
     } catch (const std::exception& e) {
-        throw errorAt(name, 0, std::string("not a valid glTF file: ") + e.what());
+        throw bad(std::string("not a valid glTF file: ") + e.what());
     }
     if (!ok) {
         while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
-        throw errorAt(name, 0, "not a valid glTF " + std::string(binary ? "binary" : "file") + (err.empty() ? "" : ": " + err));
+        throw bad("not a valid glTF " + std::string(binary ? "binary" : "file") + (err.empty() ? "" : ": " + err));
     }
+    return model;
+}
+
+}  // namespace
+
+SkinnedMesh readGltf(const std::filesystem::path& file, const GltfReadOptions& options) {
+    const std::string name = file.string();
+    if (!(options.centimetresPerUnit > 0.0f) || !std::isfinite(options.centimetresPerUnit))
+        throw errorAt(name, 0, "centimetresPerUnit must be positive");
+    // Nothing but momask::Error leaves, and every message starts with the file name.
     try {
-        return convert(model, options);
-    } catch (const Error& e) {
-        throw errorAt(name, 0, e.what());
-    } catch (const std::out_of_range& e) {
+        const std::string bytes = readFileBytes(file);   // its errors name the file
+        try {
+            return convert(parseModel(bytes, file.parent_path().string()), options);
+        } catch (const Error& e) {
+            throw errorAt(name, 0, e.what());
+        }
+    } catch (const Error&) {
+        throw;
+    } catch (const std::bad_alloc& e) {
+        throw errorAt(name, 0, std::string("not enough memory to read it (") + e.what() + ")");
+    } catch (const std::exception& e) {
         throw errorAt(name, 0, std::string("malformed glTF: ") + e.what());
     }
 }

@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include <pthread.h>
+#include <sys/resource.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -158,6 +159,22 @@ void onSmallStack(size_t bytes, const std::function<void()>& action) {
     pthread_join(thread, nullptr);
     pthread_attr_destroy(&attributes);
     if (job.failure) std::rethrow_exception(job.failure);
+}
+
+// The line "KEY:   N kB" of /proc/self/status in MB (VmHWM: the peak resident size; VmSize: the address space).
+double statusMegabytes(const std::string& key) {
+    std::ifstream in("/proc/self/status");
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind(key + ":", 0) == 0) return std::stod(line.substr(key.size() + 1)) / 1024.0;
+    return 0.0;
+}
+
+// skinnedTriangle(1) whose skin has inverseBindMatrices: an accessor of `count` MAT4 without a bufferView.
+nlohmann::json withZeroFilledInverseBinds(size_t count) {
+    nlohmann::json gltf = skinnedTriangle(1);
+    gltf["skins"][0]["inverseBindMatrices"] = 3;
+    gltf["accessors"].push_back({{"componentType", 5126}, {"count", count}, {"type", "MAT4"}});
+    return gltf;
 }
 
 // readGltf's error for `gltf` written as NAME.gltf ("(no error)" where it loads).
@@ -393,6 +410,44 @@ TEST(GltfRoundTrip, RepeatedJointNamesBecomeUnique) {
     EXPECT_EQ(namesAfterReading({"a_2", "a", "a"}), (Names{"a_2", "a", "a_3"}));
     EXPECT_EQ(namesAfterReading({"a", "a", "a_1", "a"}), (Names{"a", "a_2", "a_1", "a_3"}));
     EXPECT_EQ(namesAfterReading({"b", "a", "b", "b_2", "b_3"}), (Names{"b", "a", "b_4", "b_2", "b_3"}));
+}
+
+// Issue 16: counts were allocated before they were checked against the bytes behind them
+// (1.2 GB for 2^23 MAT4 without a bufferView; 2^28 of them threw std::bad_alloc).
+TEST(GltfRoundTrip, AccessorCountsAreCheckedBeforeAllocating) {
+    const double peakBefore = statusMegabytes("VmHWM");
+    for (const size_t count : {size_t{1} << 23, size_t{1} << 28}) {
+        const std::string e = gltfError(withZeroFilledInverseBinds(count), "zero-filled");
+        EXPECT_TRUE(mentions(e, "zero-filled.gltf: skin 0 inverseBindMatrices (accessor 3): count " + std::to_string(count) +
+                                    " without a bufferView (zeros): at most 1048576 such elements are read")) << e;
+    }
+    nlohmann::json gltf = skinnedTriangle(1);
+    gltf["accessors"][2]["count"] = size_t{1} << 24;
+    const std::string e = gltfError(gltf, "long-weights");
+    EXPECT_TRUE(mentions(e, "long-weights.gltf: mesh 0 primitive 0 WEIGHTS_0 (accessor 2): 16777216 elements of 16 bytes")) << e;
+    EXPECT_TRUE(mentions(e, "need 268435456 bytes of bufferView 2, which has 48")) << e;
+    EXPECT_LE(statusMegabytes("VmHWM") - peakBefore, 256.0);
+}
+
+// Issue 16: a std::bad_alloc (or any other std::exception) left readGltf; run out of memory on
+// purpose, in a child process whose address space is limited, and expect a momask::Error.
+TEST(GltfRoundTripDeathTest, RunningOutOfMemoryIsAnErrorNamingTheFile) {
+    GTEST_FLAG_SET(death_test_style, "threadsafe");
+    const std::filesystem::path file = test::scratchDir() / "big-zero-filled.gltf";
+    writeFileAtomically(file, withZeroFilledInverseBinds(size_t{1} << 20).dump());   // 128 MB of doubles: allowed, but not here
+    const auto readWithLittleMemory = [&] {
+        const rlim_t limit = static_cast<rlim_t>((statusMegabytes("VmSize") + 48.0) * 1024 * 1024);
+        const rlimit addressSpace{limit, limit};
+        setrlimit(RLIMIT_AS, &addressSpace);
+        try {
+            character::readGltf(file);
+        } catch (const Error& e) {
+            std::cerr << e.what() << "\n";
+            std::exit(0);
+        }
+        std::exit(1);
+    };
+    EXPECT_EXIT(readWithLittleMemory(), ::testing::ExitedWithCode(0), "big-zero-filled.gltf: not enough memory to read it \\(std::bad_alloc\\)");
 }
 
 TEST(GltfRoundTrip, KhronosSkinnedSamplesLoad) {
