@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -19,6 +20,13 @@ std::string location(const char* name, const char* compiledIn) {
 }
 
 }  // namespace
+
+double peakResidentMegabytes() {
+    std::ifstream in("/proc/self/status");
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+    return 0.0;
+}
 
 std::optional<std::filesystem::path> mocapDir() {
     const std::string dir = location("MOMASK_MOCAP_DIR", MOMASK_MOCAP_DIR_DEFAULT);

@@ -13,6 +13,9 @@ std::optional<std::filesystem::path> mocapDir();
 std::filesystem::path scratchDir();
 // The message of the momask::Error that `action` throws, or "(no error)" when it throws none.
 std::string errorOf(const std::function<void()>& action);
+// This process's peak resident size so far (VmHWM of /proc/self/status) in MB; 0 where unknown.
+// A reader's memory use is the growth across the call (an upper bound where an earlier test peaked higher).
+double peakResidentMegabytes();
 // The source tree's assets/ folder (the shipped model and character).
 std::filesystem::path assetsDir();
 

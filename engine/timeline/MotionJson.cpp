@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
@@ -31,9 +32,37 @@ glm::vec3 vec3At(const json& v, const std::string& where) {
     return {numberAt(v[0], where + "[0]"), numberAt(v[1], where + "[1]"), numberAt(v[2], where + "[2]")};
 }
 
+// Each frame an array of 3 + 4 J numbers (root xyz, then a quaternion wxyz per joint).
+void checkFrames(const json& frames, int J, const std::string& where) {
+    const size_t width = 3 + 4 * static_cast<size_t>(J);
+    for (size_t t = 0; t < frames.size(); ++t) {
+        const std::string at = where + "[" + std::to_string(t) + "]";
+        const json& f = frames[t];
+        if (!f.is_array() || f.size() != width)
+            throw Error(at + ": expected " + std::to_string(width) + " numbers (root xyz + " + std::to_string(J) +
+                        " quaternions wxyz), got " + (f.is_array() ? std::to_string(f.size()) : std::string(f.type_name())));
+        for (size_t k = 0; k < width; ++k)
+            if (!f[k].is_number()) throw Error(at + "[" + std::to_string(k) + "]: expected a number, got " + std::string(f[k].type_name()));
+    }
+}
+
 json vec3Json(const glm::vec3& v) { return json::array({compactNumber(v.x), compactNumber(v.y), compactNumber(v.z)}); }
 
 }  // namespace
+
+long long integerAt(const json& v, const std::string& where, long long lo, long long hi) {
+    if (!v.is_number_integer()) throw Error(where + ": expected an integer, got " + std::string(v.type_name()));
+    bool inRange = false;
+    if (v.is_number_unsigned()) {
+        const std::uint64_t u = v.get<std::uint64_t>();
+        inRange = hi >= 0 && u <= static_cast<std::uint64_t>(hi) && (lo <= 0 || u >= static_cast<std::uint64_t>(lo));
+    } else {
+        const std::int64_t i = v.get<std::int64_t>();
+        inRange = lo <= i && i <= hi;
+    }
+    if (!inRange) throw Error(where + ": expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " + v.dump());
+    return v.get<long long>();
+}
 
 double compactNumber(float value) {
     char buffer[32];
@@ -63,8 +92,8 @@ motion::Skeleton skeletonFromJson(const json& v, const std::string& where) {
         if (!o.contains("name") || !o["name"].is_string() || o["name"].get<std::string>().empty())
             throw Error(at + ".name: expected a non-empty string");
         j.name = o["name"].get<std::string>();
-        if (!o.contains("parent") || !o["parent"].is_number_integer()) throw Error(at + ".parent: expected an integer");
-        j.parent = o["parent"].get<int>();
+        if (!o.contains("parent")) throw Error(at + ".parent: expected an integer");
+        j.parent = static_cast<int>(integerAt(o["parent"], at + ".parent", -1, std::numeric_limits<int>::max()));
         if (!o.contains("offset")) throw Error(at + ".offset: missing");
         j.offset = vec3At(o["offset"], at + ".offset");
         if (o.contains("rotation_order")) {
@@ -113,16 +142,14 @@ motion::Motion motionFromJson(const json& v, const motion::Skeleton& skeleton, c
     if (!v.contains("frames") || !v["frames"].is_array()) throw Error(where + ".frames: expected an array of frames");
     const json& frames = v["frames"];
     const int J = skeleton.jointCount();
-    const size_t width = 3 + 4 * static_cast<size_t>(J);
+    if (frames.size() > static_cast<size_t>(std::numeric_limits<int>::max()))
+        throw Error(where + ".frames: " + std::to_string(frames.size()) + " frames, more than a motion holds");
+    // Every frame is checked before the motion is allocated: its size comes from the numbers present, never from a claim.
+    checkFrames(frames, J, where + ".frames");
     motion::Motion m(skeleton, static_cast<int>(frames.size()), fps);
     for (size_t t = 0; t < frames.size(); ++t) {
         const std::string at = where + ".frames[" + std::to_string(t) + "]";
         const json& f = frames[t];
-        if (!f.is_array() || f.size() != width)
-            throw Error(at + ": expected " + std::to_string(width) + " numbers (root xyz + " + std::to_string(J) +
-                        " quaternions wxyz), got " + (f.is_array() ? std::to_string(f.size()) : std::string(f.type_name())));
-        for (size_t k = 0; k < width; ++k)
-            if (!f[k].is_number()) throw Error(at + "[" + std::to_string(k) + "]: expected a number, got " + std::string(f[k].type_name()));
         const int ti = static_cast<int>(t);
         m.rootPosition(ti) = {numberAt(f[0], at + "[0]"), numberAt(f[1], at + "[1]"), numberAt(f[2], at + "[2]")};
         for (int j = 0; j < J; ++j) {

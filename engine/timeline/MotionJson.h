@@ -25,6 +25,11 @@ nlohmann::json motionToJson(const motion::Motion& motion);
 // Quaternions are normalised on reading; a zero or non-finite one is an error.
 motion::Motion motionFromJson(const nlohmann::json& json, const motion::Skeleton& skeleton, const std::string& where);
 
+// An integer field in lo..hi, checked as the JSON number (a signed or unsigned 64-bit integer) before
+// it is narrowed, so that 4294967296 is an error naming the field rather than 0; a number written with
+// a fraction or an exponent (3.0, 1e3) is not an integer.
+long long integerAt(const nlohmann::json& json, const std::string& where, long long lo, long long hi);
+
 // The float as the double whose shortest decimal form reads back to the same float (compact JSON).
 double compactNumber(float value);
 

@@ -1,6 +1,7 @@
 #include "engine/timeline/ProjectFile.h"
 
 #include <cmath>
+#include <limits>
 
 #include "engine/timeline/MotionJson.h"
 #include "engine/util/AtomicFile.h"
@@ -29,10 +30,7 @@ double numberAt(const json& v, const std::string& where) {
     return d;
 }
 
-long long integerAt(const json& v, const std::string& where) {
-    if (!v.is_number_integer()) throw Error(where + ": expected an integer, got " + std::string(v.type_name()));
-    return v.get<long long>();
-}
+constexpr long long kIntMax = std::numeric_limits<int>::max();
 
 json settingsJson(const GenerationSettings& s) {
     return {{"prompt", s.prompt}, {"seconds", compactNumber(s.seconds)}, {"seed", s.seed}, {"steps", s.steps},
@@ -49,9 +47,7 @@ GenerationSettings settingsFrom(const json& v, const std::string& where) {
     if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<long long>() >= 0))
         throw Error(where + ".seed: expected a non-negative integer");
     s.seed = seed.get<std::uint64_t>();
-    const long long steps = integerAt(field(v, "steps", where), where + ".steps");
-    if (steps < 1 || steps > 10000) throw Error(where + ".steps: expected 1..10000, got " + std::to_string(steps));
-    s.steps = static_cast<int>(steps);
+    s.steps = static_cast<int>(integerAt(field(v, "steps", where), where + ".steps", 1, 10000));
     s.guidance = static_cast<float>(numberAt(field(v, "guidance", where), where + ".guidance"));
     return s;
 }
@@ -94,8 +90,7 @@ Project projectFromJson(const json& v, const std::string& where) {
     if (!v.is_object()) throw Error(where + ": expected a JSON object (a .momask project)");
     if (!v.contains("format") || v["format"] != "momask-project") throw Error(where + ": format: expected \"momask-project\"");
     const std::string at = where + ": ";
-    const long long version = integerAt(field(v, "version", at), at + "version");
-    if (version < 1) throw Error(where + ": version: expected 1, got " + std::to_string(version));
+    const long long version = integerAt(field(v, "version", at), at + "version", 1, kIntMax);
     if (version > kProjectFormatVersion)
         throw Error(where + ": version: the file is format " + std::to_string(version) + ", this build reads up to " +
                     std::to_string(kProjectFormatVersion) + " (a newer MoMask Studio wrote it)");
@@ -141,9 +136,9 @@ Project projectFromJson(const json& v, const std::string& where) {
         c.motion = std::make_shared<const motion::Motion>(motionFromJson(field(o, "motion", w), skeleton, w + ".motion"));
         const json& trim = field(o, "trim", w);
         if (!trim.is_array() || trim.size() != 2) throw Error(w + ".trim: expected [first, last]");
-        c.trimFirst = static_cast<int>(integerAt(trim[0], w + ".trim[0]"));
-        c.trimLast = static_cast<int>(integerAt(trim[1], w + ".trim[1]"));
-        if (c.trimFirst < 0 || c.trimLast > c.motion->frameCount() || c.trimLast - c.trimFirst < 2)
+        c.trimFirst = static_cast<int>(integerAt(trim[0], w + ".trim[0]", 0, c.motion->frameCount()));
+        c.trimLast = static_cast<int>(integerAt(trim[1], w + ".trim[1]", 0, c.motion->frameCount()));
+        if (c.trimLast - c.trimFirst < 2)
             throw Error(w + ".trim: [" + std::to_string(c.trimFirst) + ", " + std::to_string(c.trimLast) + ") must lie in 0.." +
                         std::to_string(c.motion->frameCount()) + " and hold at least 2 frames");
         try {
@@ -161,9 +156,7 @@ Project projectFromJson(const json& v, const std::string& where) {
         }
     }
     if (v.contains("next_clip_number")) {
-        const long long n = integerAt(v["next_clip_number"], at + "next_clip_number");
-        if (n < 1) throw Error(at + "next_clip_number: expected a positive integer");
-        p.timeline.setNextIdNumber(static_cast<int>(n));
+        p.timeline.setNextIdNumber(static_cast<int>(integerAt(v["next_clip_number"], at + "next_clip_number", 1, kIntMax)));
     }
     if (v.contains("character") && !v["character"].is_null()) {
         const std::string w = at + "character";

@@ -161,11 +161,11 @@ void onSmallStack(size_t bytes, const std::function<void()>& action) {
     if (job.failure) std::rethrow_exception(job.failure);
 }
 
-// The line "KEY:   N kB" of /proc/self/status in MB (VmHWM: the peak resident size; VmSize: the address space).
-double statusMegabytes(const std::string& key) {
+// The address space of this process in MB (VmSize of /proc/self/status).
+double addressSpaceMegabytes() {
     std::ifstream in("/proc/self/status");
     for (std::string line; std::getline(in, line);)
-        if (line.rfind(key + ":", 0) == 0) return std::stod(line.substr(key.size() + 1)) / 1024.0;
+        if (line.rfind("VmSize:", 0) == 0) return std::stod(line.substr(7)) / 1024.0;
     return 0.0;
 }
 
@@ -415,7 +415,7 @@ TEST(GltfRoundTrip, RepeatedJointNamesBecomeUnique) {
 // Issue 16: counts were allocated before they were checked against the bytes behind them
 // (1.2 GB for 2^23 MAT4 without a bufferView; 2^28 of them threw std::bad_alloc).
 TEST(GltfRoundTrip, AccessorCountsAreCheckedBeforeAllocating) {
-    const double peakBefore = statusMegabytes("VmHWM");
+    const double peakBefore = test::peakResidentMegabytes();
     for (const size_t count : {size_t{1} << 23, size_t{1} << 28}) {
         const std::string e = gltfError(withZeroFilledInverseBinds(count), "zero-filled");
         EXPECT_TRUE(mentions(e, "zero-filled.gltf: skin 0 inverseBindMatrices (accessor 3): count " + std::to_string(count) +
@@ -426,7 +426,7 @@ TEST(GltfRoundTrip, AccessorCountsAreCheckedBeforeAllocating) {
     const std::string e = gltfError(gltf, "long-weights");
     EXPECT_TRUE(mentions(e, "long-weights.gltf: mesh 0 primitive 0 WEIGHTS_0 (accessor 2): 16777216 elements of 16 bytes")) << e;
     EXPECT_TRUE(mentions(e, "need 268435456 bytes of bufferView 2, which has 48")) << e;
-    EXPECT_LE(statusMegabytes("VmHWM") - peakBefore, 256.0);
+    EXPECT_LE(test::peakResidentMegabytes() - peakBefore, 256.0);
 }
 
 // Issue 16: a std::bad_alloc (or any other std::exception) left readGltf; run out of memory on
@@ -436,7 +436,7 @@ TEST(GltfRoundTripDeathTest, RunningOutOfMemoryIsAnErrorNamingTheFile) {
     const std::filesystem::path file = test::scratchDir() / "big-zero-filled.gltf";
     writeFileAtomically(file, withZeroFilledInverseBinds(size_t{1} << 20).dump());   // 128 MB of doubles: allowed, but not here
     const auto readWithLittleMemory = [&] {
-        const rlim_t limit = static_cast<rlim_t>((statusMegabytes("VmSize") + 48.0) * 1024 * 1024);
+        const rlim_t limit = static_cast<rlim_t>((addressSpaceMegabytes() + 48.0) * 1024 * 1024);
         const rlimit addressSpace{limit, limit};
         setrlimit(RLIMIT_AS, &addressSpace);
         try {

@@ -164,6 +164,48 @@ TEST(ProjectFile, LoadErrorsNameTheFileAndTheField) {
     EXPECT_NE(e.find("absent.momask"), std::string::npos) << e;
 }
 
+// Issue 16: integers were narrowed without a range check (a parent 4294967296 became 0, a trim end
+// 4294967298 became 2, a version 2^64 - 1 became -1).
+TEST(ProjectFile, IntegersBeyondTheirRangeAreErrorsNotWrappedRound) {
+    struct Case {
+        std::function<void(nlohmann::json&)> edit;
+        std::string expected;
+    };
+    const Case cases[] = {
+        {[](nlohmann::json& j) { j["skeleton"][3]["parent"] = 4294967296ull; },
+         "project.momask: skeleton[3].parent: expected an integer in -1..2147483647, got 4294967296"},
+        {[](nlohmann::json& j) { j["skeleton"][3]["parent"] = -4294967295ll; }, "skeleton[3].parent: expected an integer in -1..2147483647, got -4294967295"},
+        {[](nlohmann::json& j) { j["clips"][0]["trim"][1] = 4294967298ull; }, "clips[0].trim[1]: expected an integer in 0..30, got 4294967298"},
+        {[](nlohmann::json& j) { j["clips"][0]["trim"][0] = -4294967295ll; }, "clips[0].trim[0]: expected an integer in 0..30, got -4294967295"},
+        {[](nlohmann::json& j) { j["next_clip_number"] = 4294967297ull; }, "next_clip_number: expected an integer in 1..2147483647, got 4294967297"},
+        {[](nlohmann::json& j) { j["version"] = 18446744073709551615ull; }, "version: expected an integer in 1..2147483647, got 18446744073709551615"},
+        {[](nlohmann::json& j) { j["clips"][0]["settings"]["steps"] = 4294967308ull; }, "clips[0].settings.steps: expected an integer in 1..10000, got 4294967308"},
+        {[](nlohmann::json& j) { j["clips"][0]["trim"][1] = 3.0; }, "clips[0].trim[1]: expected an integer, got number"},
+    };
+    for (const Case& c : cases) {
+        const std::string e = loadErrorAfter(c.edit);
+        EXPECT_NE(e.find(c.expected), std::string::npos) << e;
+    }
+}
+
+// Issue 16: a motion was allocated for the frames claimed before they were read: 2,000 joints x
+// 100,000 empty frames (294 KB) took 3.3 GB.
+TEST(ProjectFile, FramesAreCheckedBeforeTheMotionIsAllocated) {
+    nlohmann::json skeleton = nlohmann::json::array();
+    for (int j = 0; j < 2000; ++j) skeleton.push_back({{"name", "j" + std::to_string(j)}, {"parent", j - 1}, {"offset", {0, 1, 0}}});
+    const nlohmann::json project = {
+        {"format", "momask-project"}, {"version", 1}, {"fps", 30}, {"skeleton", skeleton},
+        {"clips", {{{"id", "c"}, {"name", "c"}, {"trim", {0, 2}}, {"motion", {{"fps", 30}, {"frames", std::vector<nlohmann::json>(100000, nlohmann::json::array())}}}}}},
+        {"transitions", nlohmann::json::array()}};
+    const auto file = test::scratchDir() / "empty-frames.momask";
+    writeFileAtomically(file, project.dump());
+    const double peakBefore = test::peakResidentMegabytes();
+    const std::string e = test::errorOf([&] { loadProject(file); });
+    EXPECT_NE(e.find("empty-frames.momask: clips[0].motion.frames[0]: expected 8003 numbers (root xyz + 2000 quaternions wxyz), got 0"),
+              std::string::npos) << e;
+    EXPECT_LE(test::peakResidentMegabytes() - peakBefore, 256.0);
+}
+
 TEST(ProjectFile, AHugeQuaternionIsNormalisedNotZeroed) {
     Project p = sampleProject();
     nlohmann::json j = projectToJson(p);
