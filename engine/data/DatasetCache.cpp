@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <limits>
 #include <memory>
 #include <thread>
 #include <unordered_map>
@@ -15,6 +16,7 @@
 #include <unistd.h>
 
 #include "engine/util/AtomicFile.h"
+#include "engine/util/CheckedSize.h"
 #include "engine/data/StableHash.h"
 #include "engine/util/Error.h"
 
@@ -28,6 +30,12 @@ namespace {
 
 constexpr char kMagic[8] = {'M', 'M', 'D', 'S', 'C', 'A', 'C', 'H'};
 constexpr size_t kHeaderBytes = 40;
+// The fewest payload bytes of one element (every string empty), for checking counts read from the file.
+constexpr uint64_t kSkeletonBytes = 4;                                // u32 joints
+constexpr uint64_t kJointBytes = 4 + 4 + 12 + 1 + 12 + 4;             // name, parent, offset, end site flag, end site, rotation order
+constexpr uint64_t kClipBytes = 8 + 4 * 4 + 3 + 4 + 4 + 4 + 4 + 4 + 4;   // its offset, 4 strings, 3 flags, frame range, captions, skeleton, frames, fps
+constexpr uint64_t kCaptionBytes = 1 + 4;                             // flag, text
+constexpr uint64_t kSkippedBytes = 4 + 4;                             // path, reason
 
 class Writer {
 public:
@@ -80,6 +88,15 @@ public:
         const uint32_t length = pod<uint32_t>(what);
         return std::string(take(length, what), length);
     }
+    // A count of elements that take at least `bytesEach` bytes each, checked against the bytes left
+    // before anything is sized from it: 858 bytes must not claim 50 million captions.
+    uint32_t count(const char* what, uint64_t bytesEach) {
+        const uint32_t n = pod<uint32_t>(what);
+        if (!fitsIn(n, bytesEach, size_ - position_))
+            throw error(std::string(what) + " " + std::to_string(n) + " needs at least " + std::to_string(n * bytesEach) + " bytes, only " +
+                        std::to_string(size_ - position_) + " remain");
+        return n;
+    }
     bool atEnd() const { return position_ == size_; }
     size_t offset() const { return base_ + position_; }   // in the payload
     Error error(const std::string& message) const {
@@ -110,7 +127,7 @@ std::string skeletonBytes(const motion::Skeleton& skeleton) {
 }
 
 motion::Skeleton readSkeleton(Reader& in) {
-    const uint32_t joints = in.pod<uint32_t>("skeleton joint count");
+    const uint32_t joints = in.count("skeleton joint count", kJointBytes);
     std::vector<motion::Joint> list(joints);
     for (motion::Joint& joint : list) {
         joint.name = in.str("joint name");
@@ -239,7 +256,7 @@ Clip readClip(Reader& in, const std::vector<motion::Skeleton>& skeletons) {
     }
     clip.firstFrame = in.pod<int32_t>("first frame");
     clip.endFrame = in.pod<int32_t>("end frame");
-    clip.captions.resize(in.pod<uint32_t>("caption count"));
+    clip.captions.resize(in.count("caption count", kCaptionBytes));
     for (Caption& caption : clip.captions) {
         caption.human = in.pod<uint8_t>("caption flag") != 0;
         caption.text = in.str("caption");
@@ -331,15 +348,18 @@ Dataset readDatasetCache(const fs::path& file, DatasetCacheHeader* headerOut) {
 
     Reader in(body, header.payloadBytes, file);
     Dataset dataset;
-    dataset.takes = static_cast<int>(in.pod<uint32_t>("take count"));
-    std::vector<motion::Skeleton> skeletons(in.pod<uint32_t>("skeleton count"));
+    const uint32_t takes = in.pod<uint32_t>("take count");
+    if (takes > static_cast<uint32_t>(std::numeric_limits<int>::max())) throw in.error("take count " + std::to_string(takes));
+    dataset.takes = static_cast<int>(takes);
+    std::vector<motion::Skeleton> skeletons(in.count("skeleton count", kSkeletonBytes));
     for (motion::Skeleton& skeleton : skeletons) skeleton = readSkeleton(in);
 
     // Clip records, parsed on two threads: each takes a contiguous half (by bytes) of the table.
-    dataset.clips.resize(in.pod<uint32_t>("clip count"));
-    const size_t clips = dataset.clips.size();
+    const size_t clips = in.count("clip count", kClipBytes);
+    const char* table = in.take(8 * (clips + 1), "clip offsets");
     std::vector<uint64_t> offsets(clips + 1);
-    std::memcpy(offsets.data(), in.take(8 * offsets.size(), "clip offsets"), 8 * offsets.size());
+    std::memcpy(offsets.data(), table, 8 * offsets.size());
+    dataset.clips.resize(clips);
     for (size_t c = 0; c < clips; ++c)
         if (offsets[c] > offsets[c + 1] || offsets[c + 1] > header.payloadBytes)
             throw in.error("clip offset table is not increasing at entry " + std::to_string(c));
@@ -371,7 +391,7 @@ Dataset readDatasetCache(const fs::path& file, DatasetCacheHeader* headerOut) {
     if (failure) std::rethrow_exception(failure);
     in.take(offsets.back() - in.offset(), "clip records");
 
-    dataset.skipped.resize(in.pod<uint32_t>("skipped count"));
+    dataset.skipped.resize(in.count("skipped count", kSkippedBytes));
     for (SkippedFile& skipped : dataset.skipped) {
         skipped.path = in.str("skipped path");
         skipped.reason = in.str("skip reason");

@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include "DatasetTestFixtures.h"
 #include "TestData.h"
 #include "engine/data/DatasetCache.h"
+#include "engine/data/StableHash.h"
 #include "engine/util/AtomicFile.h"
 #include "engine/util/Error.h"
 
@@ -98,6 +101,69 @@ TEST(DatasetCache, TruncatedCorruptAndForeignFilesGiveClearErrors) {
     EXPECT_EQ(readDatasetCacheHeader(dir / "version.bin").version, kDatasetCacheVersion + 1);
 
     EXPECT_NE(errorReading(dir / "absent.bin").find("cannot open"), std::string::npos);
+}
+
+// A payload written field by field, for hand-made (malformed) caches.
+struct Payload {
+    std::string bytes;
+    template <typename T>
+    Payload& pod(T value) {
+        bytes.append(reinterpret_cast<const char*>(&value), sizeof value);
+        return *this;
+    }
+    Payload& str(const std::string& text) {
+        pod(static_cast<uint32_t>(text.size()));
+        bytes += text;
+        return *this;
+    }
+    Payload& oneJointSkeleton() {
+        pod(uint32_t{1}).str("Hips").pod(int32_t{-1}).pod(glm::vec3(0.0f)).pod(uint8_t{0}).pod(glm::vec3(0.0f)).str("ZXY");
+        return *this;
+    }
+};
+
+// `payload` under a valid header (its size and checksum), so that only its contents are wrong.
+std::string cacheHolding(const std::string& payload) {
+    Payload file;
+    file.bytes = "MMDSCACH";
+    file.pod(kDatasetCacheVersion).pod(uint32_t{0}).pod(uint64_t{1}).pod(static_cast<uint64_t>(payload.size()));
+    file.pod(checksum64(payload.data(), payload.size()));
+    return file.bytes + payload;
+}
+
+// Issue 16: counts read from the file sized vectors before they were checked (an 858-byte file
+// claiming 50 million captions took 2.1 GB).
+TEST(DatasetCache, CountsAreCheckedAgainstTheBytesLeftBeforeAllocating) {
+    const uint32_t huge = 0xFFFFFFFFu;
+    Payload skeletons, joints, clips, captions, skipped;
+    skeletons.pod(uint32_t{0}).pod(huge).pod(uint64_t{0});
+    joints.pod(uint32_t{0}).pod(uint32_t{1}).pod(huge).pod(uint64_t{0});
+    clips.pod(uint32_t{0}).pod(uint32_t{1}).oneJointSkeleton().pod(huge).pod(uint64_t{0});
+    skipped.pod(uint32_t{0}).pod(uint32_t{0}).pod(uint32_t{0});
+    skipped.pod(static_cast<uint64_t>(skipped.bytes.size() + 8)).pod(huge).str("a").str("b");
+    // One clip record that claims 50 million captions and then ends.
+    captions.pod(uint32_t{0}).pod(uint32_t{1}).oneJointSkeleton().pod(uint32_t{1});
+    const uint64_t record = captions.bytes.size() + 16;
+    Payload clip;
+    clip.str("c").str("").str("").str("").pod(uint8_t{0}).pod(uint8_t{0}).pod(uint8_t{0}).pod(int32_t{0}).pod(int32_t{2}).pod(uint32_t{50000000});
+    captions.pod(record).pod(record + clip.bytes.size());
+    captions.bytes += clip.bytes;
+    captions.pod(uint32_t{0});
+
+    const fs::path dir = test::scratchDir();
+    const double peakBefore = test::peakResidentMegabytes();
+    for (const auto& [name, payload, expected] :
+         {std::tuple<std::string, std::string, std::string>{"skeletons.bin", skeletons.bytes, "skeleton count 4294967295 needs at least 17179869180 bytes, only 8 remain"},
+          {"joints.bin", joints.bytes, "skeleton joint count 4294967295 needs at least 158913789915 bytes, only 8 remain"},
+          {"clips.bin", clips.bytes, "clip count 4294967295 needs at least 219043332045 bytes, only 8 remain"},
+          {"captions.bin", captions.bytes, "caption count 50000000 needs at least 250000000 bytes, only 0 remain"},
+          {"skipped.bin", skipped.bytes, "skipped count 4294967295 needs at least 34359738360 bytes, only 10 remain"}}) {
+        writeFileAtomically(dir / name, cacheHolding(payload));
+        const std::string message = errorReading(dir / name);
+        EXPECT_NE(message.find(name + ": corrupt cache at payload byte "), std::string::npos) << message;
+        EXPECT_NE(message.find(expected), std::string::npos) << message;
+    }
+    EXPECT_LE(test::peakResidentMegabytes() - peakBefore, 256.0);
 }
 
 TEST(DatasetCache, LoadsThreeThousandClips) {
