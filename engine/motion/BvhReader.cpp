@@ -46,12 +46,19 @@ std::string quoted(std::string_view s) {
     return "'" + std::string(s) + "'";
 }
 
-bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\v' || c == '\f'; }
+// A line ends at "\n", "\r\n" or a lone "\r" (classic Mac OS files).
+bool isLineEnd(char c) { return c == '\n' || c == '\r'; }
+
+// The UTF-8 byte order mark some Windows editors put first; it is no part of the text.
+constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
 
 class BvhParser {
 public:
     BvhParser(const std::string& text, const std::string& source)
-        : p_(text.data()), end_(text.data() + text.size()), source_(source) {}
+        : p_(text.data()), end_(text.data() + text.size()), source_(source) {
+        if (std::string_view(text).substr(0, kUtf8Bom.size()) == kUtf8Bom) p_ += kUtf8Bom.size();
+    }
 
     Motion parse() {
         if (peek().text.empty()) throw errorAt(source_, 0, "the file is empty (expected a BVH file starting with HIERARCHY)");
@@ -67,7 +74,8 @@ private:
     // ---- tokens ----
     void skipSpaceAndNewlines() {
         while (p_ < end_) {
-            if (*p_ == '\n') ++line_;
+            if (*p_ == '\r' && p_ + 1 < end_ && p_[1] == '\n') ++p_;   // "\r\n": one line end
+            if (isLineEnd(*p_)) ++line_;
             else if (!isSpace(*p_)) break;
             ++p_;
         }
@@ -82,7 +90,7 @@ private:
         if (*p_ == '{' || *p_ == '}') {
             ++p_;
         } else {
-            while (p_ < end_ && *p_ != '\n' && !isSpace(*p_) && *p_ != '{' && *p_ != '}') ++p_;
+            while (p_ < end_ && !isLineEnd(*p_) && !isSpace(*p_) && *p_ != '{' && *p_ != '}') ++p_;
         }
         t.text = std::string_view(start, static_cast<size_t>(p_ - start));
         return t;
@@ -253,7 +261,7 @@ private:
         declaredFrames_ = static_cast<int>(frames);
         // Nothing else may follow Frame Time on its line.
         while (p_ < end_ && isSpace(*p_)) ++p_;
-        if (p_ < end_ && *p_ != '\n') throw errorAtToken(next(), "the end of the 'Frame Time:' line");
+        if (p_ < end_ && !isLineEnd(*p_)) throw errorAtToken(next(), "the end of the 'Frame Time:' line");
     }
 
     void parseRows() {
@@ -268,9 +276,9 @@ private:
                                                   " declared by 'Frames:' on line " + std::to_string(framesToken_.line));
             rowLines_.push_back(line_);
             int count = 0;
-            while (p_ < end_ && *p_ != '\n') {
+            while (p_ < end_ && !isLineEnd(*p_)) {
                 const char* start = p_;
-                while (p_ < end_ && *p_ != '\n' && !isSpace(*p_)) ++p_;
+                while (p_ < end_ && !isLineEnd(*p_) && !isSpace(*p_)) ++p_;
                 const Token t{std::string_view(start, static_cast<size_t>(p_ - start)), line_};
                 if (count == channelCount_)
                     throw errorAt(source_, line_, "frame " + std::to_string(rows) + " has more than the " +

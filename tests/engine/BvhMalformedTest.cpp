@@ -142,6 +142,25 @@ TEST(BvhMalformed, AbsurdFrameCountIsRejectedBeforeAllocating) {
     expectError(replaced(kValid, "Frames: 2", "Frames: two"), 17, "expected a whole number of frames");
 }
 
+// Issue 16: errors in files with a byte order mark, "\r\n" or lone "\r" line ends name the same lines.
+TEST(BvhMalformed, LineNumbersWithAByteOrderMarkAndCrOrCrlfLineEnds) {
+    const auto withLineEnds = [](const std::string& text, const std::string& end) {
+        std::string out;
+        for (char ch : text) out += ch == '\n' ? end : std::string(1, ch);
+        return out;
+    };
+    const std::string broken = replaced(kValid, "0.0333333", "0");
+    for (const std::string end : {"\n", "\r\n", "\r"}) {
+        SCOPED_TRACE(end == "\r" ? "CR" : end == "\n" ? "LF" : "CRLF");
+        EXPECT_EQ(errorOf(withLineEnds(kValid, end)), "");
+        EXPECT_EQ(errorOf("\xEF\xBB\xBF" + withLineEnds(kValid, end)), "");
+        expectError(withLineEnds(broken, end), 18, "expected a positive Frame Time in seconds, got '0'");
+        expectError("\xEF\xBB\xBF" + withLineEnds(replaced(kValid, "1 91 3", "1 91 x"), end), 20, "got 'x'");
+        expectError(withLineEnds(replaced(kValid, "Frame Time: 0.0333333", "Frame Time: 0.0333333 7"), end), 18,
+                    "expected the end of the 'Frame Time:' line, got '7'");
+    }
+}
+
 TEST(BvhMalformed, ZeroOrNegativeFrameTime) {
     expectError(replaced(kValid, "0.0333333", "0"), 18, "expected a positive Frame Time in seconds, got '0'");
     expectError(replaced(kValid, "0.0333333", "-0.0333333"), 18, "expected a positive Frame Time in seconds, got '-0.0333333'");

@@ -85,6 +85,16 @@ void expectSamePositions(const Motion& a, const Motion& b, float tolerance) {
     EXPECT_LT(worst, tolerance);
 }
 
+// The same skeleton and exactly the same values.
+void expectSameMotion(const Motion& a, const Motion& b) {
+    EXPECT_TRUE(a.skeleton().sameAs(b.skeleton(), 0.0f));
+    ASSERT_EQ(a.frameCount(), b.frameCount());
+    for (int t = 0; t < a.frameCount(); ++t) {
+        EXPECT_EQ(a.rootPosition(t), b.rootPosition(t));
+        for (int j = 0; j < a.jointCount(); ++j) EXPECT_EQ(a.localRotation(t, j), b.localRotation(t, j));
+    }
+}
+
 }  // namespace
 
 TEST(BvhReader, EveryRotationChannelOrderOnEveryJoint) {
@@ -164,11 +174,21 @@ TEST(BvhReader, CrlfTabsAndTrailingSpacesReadLikePlainText) {
         else if (ch == ' ') messy += "\t  ";
         else messy += ch;
     }
-    const Motion a = motion::parseBvh(plain), b = motion::parseBvh(messy);
-    EXPECT_TRUE(a.skeleton().sameAs(b.skeleton(), 0.0f));
-    for (int t = 0; t < a.frameCount(); ++t) {
-        EXPECT_EQ(a.rootPosition(t), b.rootPosition(t));
-        for (int j = 0; j < a.jointCount(); ++j) EXPECT_EQ(a.localRotation(t, j), b.localRotation(t, j));
+    expectSameMotion(motion::parseBvh(plain), motion::parseBvh(messy));
+}
+
+// Issue 16: a UTF-8 byte order mark gave "expected 'HIERARCHY' ..., got '\xEF\xBB\xBFHIERARCHY'", and
+// lines ended by a lone "\r" gave "expected the end of the 'Frame Time:' line, got '0'".
+TEST(BvhReader, AByteOrderMarkAndCrOnlyLineEndingsReadLikePlainText) {
+    const test::SyntheticCharacter c = test::cmuLikeCharacter();
+    const std::string plain = motion::formatBvh(test::sinusoidMotion(c.skeleton, 20, 30.0f, 3));
+    std::string crOnly = plain, crlf;
+    std::replace(crOnly.begin(), crOnly.end(), '\n', '\r');
+    for (char ch : plain) crlf += ch == '\n' ? std::string("\r\n") : std::string(1, ch);
+    const Motion a = motion::parseBvh(plain);
+    for (const std::string& text : {"\xEF\xBB\xBF" + plain, crOnly, "\xEF\xBB\xBF" + crOnly, crlf}) {
+        SCOPED_TRACE(text.substr(0, 12));
+        expectSameMotion(a, motion::parseBvh(text));
     }
 }
 
