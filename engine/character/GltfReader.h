@@ -11,7 +11,10 @@
 //
 // Joints: the skin's joints reordered parents-first (roots in skin order, then depth-first);
 // a joint's parent is its nearest ancestor node that is also a skin joint, -1 where there is none
-// (several roots are kept as several -1 joints); JOINTS_0 is remapped to the new order.
+// (several roots are kept as several -1 joints); JOINTS_0 is remapped to the new order. A joint
+// node without a name is "jointK" (K its skin index); a name already taken by an earlier joint gets
+// "_N", the first N from its new index up that no joint's name uses. Hierarchies of any depth are
+// read without recursion.
 // restLocal = the joint node's transform relative to its parent joint (TRS or matrix, including
 // any non-joint nodes in between); a root's restLocal is its full world transform (so a Z-up
 // parent node such as COLLADA2GLTF's "Z_UP" is folded into it).
@@ -29,7 +32,10 @@
 //
 // Errors: momask::Error starting with the file name, saying what is wrong (unreadable file, not
 // glTF, no skin, no mesh using the skin, a missing attribute, an accessor out of its buffer, a
-// joint index out of range); bad input never crashes.
+// joint index out of range); bad input never crashes. Every offset, length and count is checked
+// against the bytes behind it before anything is allocated (with checked arithmetic); an accessor
+// without a bufferView (zeros, or sparse) may hold at most 2^24 components. Running out of memory
+// is a momask::Error too.
 #include <filesystem>
 
 #include "engine/character/SkinnedMesh.h"

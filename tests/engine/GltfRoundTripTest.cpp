@@ -22,6 +22,7 @@
 #include "SyntheticMotion.h"
 #include "Mannequin.h"
 #include "TestData.h"
+#include "engine/character/BodyRoles.h"
 #include "engine/character/CharacterBuilder.h"
 #include "engine/character/GltfReader.h"
 #include "engine/character/GltfWriter.h"
@@ -383,9 +384,14 @@ TEST(GltfRoundTrip, DeepHierarchiesLoadWithoutRecursion) {
     writeFileAtomically(dir / "deep-joints.gltf", skinnedTriangle(J).dump());
     const auto start = std::chrono::steady_clock::now();
     SkinnedMesh chain;
-    onSmallStack(512 * 1024, [&] { chain = character::readGltf(dir / "deep-joints.gltf"); });
+    onSmallStack(512 * 1024, [&] {   // what `momask character info` does with it
+        chain = character::readGltf(dir / "deep-joints.gltf");
+        std::vector<glm::vec3> rest;
+        for (const glm::mat4& w : character::restWorld(chain)) rest.push_back(glm::vec3(w[3]));
+        character::guessBodyRoles(chain.jointNames, chain.jointParents, rest);
+    });
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::cout << "a chain of " << J << " joints reads in " << seconds << " s\n";
+    std::cout << "a chain of " << J << " joints reads, and its body roles are guessed, in " << seconds << " s\n";
     EXPECT_LT(seconds, 3.0);   // linear (0.34 s); 8.9 s here while naming the joints was quadratic
     ASSERT_EQ(chain.jointCount(), J);
     for (int j = 0; j < J; ++j) ASSERT_EQ(chain.jointParents[j], j - 1) << j;
