@@ -1,6 +1,6 @@
 # momask_engine: everything that is not pixels. No OpenGL, GLFW or ImGui here.
 # Each room is globbed so that adding a file needs no CMake edit.
-#   momask_engine  motion/ features/ data/ eval/ util/ character/ timeline/ rewrite/ (no libtorch: fast to build, used everywhere)
+#   momask_engine  motion/ features/ data/ eval/ util/ character/ timeline/ rewrite/ lexicon/ (no libtorch: fast to build, used everywhere)
 #   momask_model   model/ train/ generate/ benchmark/  (libtorch; <torch/torch.h> as a precompiled header)
 file(GLOB MOMASK_ENGINE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/motion/*.cpp
@@ -10,6 +10,7 @@ file(GLOB MOMASK_ENGINE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/character/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/timeline/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/rewrite/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/lexicon/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/util/*.cpp)
 
 # tinygltf (Debian libtinygltf-dev) for glTF I/O in character/. Used header-only: the implementation
@@ -19,10 +20,16 @@ file(GLOB MOMASK_ENGINE_SOURCES CONFIGURE_DEPENDS
 find_package(TinyGLTF REQUIRED)
 get_target_property(MOMASK_TINYGLTF_INCLUDE TinyGLTF::TinyGLTF INTERFACE_INCLUDE_DIRECTORIES)
 
+# WordNet 3.0 (Debian wordnet-dev, data in wordnet-base) for lexicon/: prompts reworded into the words
+# the text encoder learnt.
+find_path(WORDNET_INCLUDE_DIR wn.h REQUIRED)
+find_library(WORDNET_LIBRARY NAMES wordnet-3.0 wordnet REQUIRED)
+
 add_library(momask_engine STATIC ${MOMASK_ENGINE_SOURCES})
 target_include_directories(momask_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(momask_engine PUBLIC glm::glm nlohmann_json::nlohmann_json PRIVATE momask_warnings)
-target_include_directories(momask_engine SYSTEM PRIVATE ${MOMASK_TINYGLTF_INCLUDE})
+target_include_directories(momask_engine SYSTEM PRIVATE ${MOMASK_TINYGLTF_INCLUDE} ${WORDNET_INCLUDE_DIR})
+target_link_libraries(momask_engine PRIVATE ${WORDNET_LIBRARY})
 target_compile_definitions(momask_engine PUBLIC GLM_FORCE_CTOR_INIT GLM_ENABLE_EXPERIMENTAL)
 
 file(GLOB MOMASK_MODEL_SOURCES CONFIGURE_DEPENDS

@@ -7,6 +7,7 @@
 
 #include <imgui.h>
 
+#include "engine/lexicon/PromptReworder.h"
 #include "engine/motion/Bvh.h"
 #include "engine/motion/ForwardKinematics.h"
 #include "engine/util/AssetPaths.h"
@@ -244,6 +245,9 @@ void StudioApp::pollGeneration() {
                           variants_.size() == 1 ? "" : "s", variants_.empty() ? 0.0 : variants_[0].motion.durationSeconds(),
                           result->timings.totalMs());
             notifications_.push(Notifications::Kind::Info, text);
+            if (!result->readings.empty() && !result->readings.front().swaps.empty())
+                notifications_.push(Notifications::Kind::Info, "Read " + lexicon::swapList(result->readings.front().swaps) +
+                                                                   " (words the model's captions did not have)");
         }
     } else if (state == generate::JobState::Failed) {
         notifications_.push(Notifications::Kind::Error, "Generation failed: " + job_.error());

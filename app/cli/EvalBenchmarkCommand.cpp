@@ -17,6 +17,7 @@
 #include <torch/torch.h>
 
 #include "app/cli/Command.h"
+#include "app/cli/DecodeFlags.h"
 #include "engine/benchmark/Benchmark.h"
 #include "engine/benchmark/GeneratedSource.h"
 #include "engine/benchmark/RealSource.h"
@@ -174,10 +175,7 @@ void addEvalBenchmarkCommand(CLI::App& evalGroup) {
     cmd->add_option("--tokenizer", a.tokenizers, "NAME=DIR: a model directory with a trained motion tokenizer (a tokenizer row); repeatable");
     cmd->add_option("--repeats", a.options.repeats, "repeats of the whole pass (spec 20)")->check(CLI::Range(1, 100));
     cmd->add_option("--pool", a.options.pool, "R-precision pool (spec 100)")->check(CLI::Range(2, 10000));
-    cmd->add_option("--steps", a.decoding.steps, "decoding steps L")->check(CLI::Range(1, 1000));
-    cmd->add_option("--cfg", a.decoding.guidanceScale, "classifier-free guidance scale");
-    cmd->add_option("--choice-temperature", a.decoding.choiceTemperature, "Gumbel noise on which slots are fixed first (MaskGIT; 0 = the most confident)")
-        ->check(CLI::NonNegativeNumber);
+    addDecodeFlags(*cmd, a.decoding);
     cmd->add_option("--seed", a.options.seed, "seed of the sample draws");
     cmd->add_option("--mm-texts", a.options.mmTexts, "texts for multimodality (0: skip)")->check(CLI::Range(0, 1000));
     cmd->add_option("--mm-generations", a.options.mmGenerations, "generations per text for multimodality")->check(CLI::Range(2, 100));

@@ -19,6 +19,7 @@
 #include <torch/torch.h>
 
 #include "app/cli/Command.h"
+#include "app/cli/DecodeFlags.h"
 #include "engine/data/DatasetCache.h"
 #include "engine/data/MotionFacts.h"
 #include "engine/eval/PromptCheck.h"
@@ -37,7 +38,7 @@ namespace fs = std::filesystem;
 struct EvalPromptsArgs {
     std::string checks, model, report, json, bvhDir;
     int samples = 3, threads = 0;
-    bool noRefine = false, noPlantFeet = false;
+    bool noRefine = false, noPlantFeet = false, literal = false;
     generate::DecodeOptions decoding;
 };
 
@@ -81,7 +82,7 @@ void runPrompts(const EvalPromptsArgs& a) {
     std::ostringstream md;
     md << "| # | prompt | s | expected | obeyed | measured (first failing criterion, or sample 1) |\n"
        << "|---|---|---|---|---|---|\n";
-    int obeyedMotions = 0, fullPrompts = 0, motions = 0;
+    int obeyedMotions = 0, fullPrompts = 0, motions = 0, reworded = 0;
     bool refined = false, planted = false;
     eval::CategoryTallies tallies;
     nlohmann::json jsonChecks = nlohmann::json::array();
@@ -95,6 +96,7 @@ void runPrompts(const EvalPromptsArgs& a) {
         request.options.samplesPerPrompt = a.samples;
         request.options.refine = !a.noRefine;
         request.options.plantFeet = !a.noPlantFeet;
+        request.options.rewordPrompts = !a.literal;
         const generate::GenerationResult result = generator.generate(request);
         refined = refined || result.refined;
         planted = planted || result.feetPlanted;
@@ -126,6 +128,9 @@ void runPrompts(const EvalPromptsArgs& a) {
         }
         std::printf("%2zu  %d/%d obey  \"%s\" (%s)%s\n", i + 1, obeyed, a.samples, check.prompt.c_str(), expected.c_str(),
                     check.category.empty() ? "" : ("  [" + check.category + "]").c_str());
+        const lexicon::Rewording& reading = result.readings.front();
+        reworded += !reading.swaps.empty();
+        if (!reading.swaps.empty()) std::printf("      read as: %s\n", lexicon::swapList(reading.swaps).c_str());
         std::fputs(failures.c_str(), stdout);
         std::fflush(stdout);
         obeyedMotions += obeyed;
@@ -140,11 +145,14 @@ void runPrompts(const EvalPromptsArgs& a) {
                               {"category", check.category},
                               {"expected", expected},
                               {"obeyed", obeyed},
+                              {"read_as", reading.text},
+                              {"swaps", lexicon::swapList(reading.swaps)},
                               {"samples", jsonSamples}});
     }
     char summary[256];
-    std::snprintf(summary, sizeof summary, "%d of %d motions obey their prompt (%.0f %%); %d of %zu prompts obeyed by every sample",
-                  obeyedMotions, motions, 100.0 * obeyedMotions / motions, fullPrompts, checks.size());
+    std::snprintf(summary, sizeof summary,
+                  "%d of %d motions obey their prompt (%.0f %%); %d of %zu prompts obeyed by every sample; %d prompts reworded",
+                  obeyedMotions, motions, 100.0 * obeyedMotions / motions, fullPrompts, checks.size(), reworded);
     const std::string categories = tallies.table();
     std::printf("\n%s\n%s\n", categories.c_str(), summary);
     if (!a.report.empty()) {
@@ -152,7 +160,9 @@ void runPrompts(const EvalPromptsArgs& a) {
         doc << "Model `" << modelDir.string() << "`, " << a.samples << " samples per prompt, " << a.decoding.steps
             << " steps, guidance " << a.decoding.guidanceScale << ", seed " << a.decoding.seed
             << (refined ? ", root refiner applied" : ", no root refiner")
-            << (planted ? ", feet planted" : ", feet not planted") << ".\n\n"
+            << (planted ? ", feet planted" : ", feet not planted")
+            << (a.literal ? ", prompts as written" : loaded->reworder() ? ", prompts reworded into the captions' words" : ", no caption words (prompts as written)")
+            << ".\n\n"
             << md.str() << "\n" << categories << "\n" << summary << ".\n";
         writeFileAtomically(a.report, doc.str());
         std::printf("wrote %s\n", a.report.c_str());
@@ -173,6 +183,7 @@ void runPrompts(const EvalPromptsArgs& a) {
                                     {"seed", a.decoding.seed},
                                     {"refined", refined},
                                     {"feet_planted", planted},
+                                    {"reworded", !a.literal && loaded->reworder() != nullptr},
                                     {"motions", motions},
                                     {"obeyed", obeyedMotions},
                                     {"prompts_fully_obeyed", fullPrompts},
@@ -229,13 +240,11 @@ void addEvalCommands(CLI::App& app) {
     cmd->add_option("--model", a.model, "model directory (default: the shipped assets/models/default)");
     cmd->add_option("--samples", a.samples, "motions per prompt")->check(CLI::Range(1, 64));
     cmd->add_option("--seed", a.decoding.seed, "random seed");
-    cmd->add_option("--steps", a.decoding.steps, "decoding steps L")->check(CLI::Range(1, 1000));
-    cmd->add_option("--cfg", a.decoding.guidanceScale, "classifier-free guidance scale");
-    cmd->add_option("--choice-temperature", a.decoding.choiceTemperature, "Gumbel noise on which slots are fixed first (MaskGIT; 0 = the most confident)")
-        ->check(CLI::NonNegativeNumber);
+    addDecodeFlags(*cmd, a.decoding);
     cmd->add_option("--threads", a.threads, "CPU threads (default: torch's)")->check(CLI::PositiveNumber);
     cmd->add_flag("--no-refine", a.noRefine, "skip the model's root refiner (judge the raw model)");
     cmd->add_flag("--no-plant-feet", a.noPlantFeet, "skip foot planting from the model's contact dims (judge the raw model)");
+    cmd->add_flag("--literal", a.literal, "prompts as written, not reworded into the words of the model's captions");
     cmd->add_option("--report", a.report, "write the verdicts as a Markdown table here");
     cmd->add_option("--json", a.json, "write every sample's verdict and measured facts as JSON here");
     cmd->add_option("--bvh", a.bvhDir, "also write every motion here as promptI_S.bvh");

@@ -12,6 +12,7 @@
 #include <torch/torch.h>
 
 #include "app/cli/Command.h"
+#include "app/cli/DecodeFlags.h"
 #include "engine/generate/Generator.h"
 #include "engine/motion/Bvh.h"
 #include "engine/util/BlasCheck.h"
@@ -33,7 +34,7 @@ struct GenerateArgs {
     std::string prompt, out, model, device = "cpu";
     double seconds = 0.0;
     int batch = 1, threads = 0;
-    bool noRefine = false, noPlantFeet = false;
+    bool noRefine = false, noPlantFeet = false, literal = false;
     generate::DecodeOptions decoding;
 };
 
@@ -70,6 +71,7 @@ void run(const GenerateArgs& a) {
     request.options.samplesPerPrompt = a.batch;
     request.options.refine = !a.noRefine;
     request.options.plantFeet = !a.noPlantFeet;
+    request.options.rewordPrompts = !a.literal;
     const int frames = generator.framesFor(a.seconds);
     std::printf("%s: %d frames (%.2f s at %g fps), %d step%s, guidance %g, seed %llu%s\n", modelDir.c_str(), frames,
                 frames / loaded->fps(), static_cast<double>(loaded->fps()), a.decoding.steps, a.decoding.steps == 1 ? "" : "s",
@@ -85,6 +87,9 @@ void run(const GenerateArgs& a) {
         throw Error("cancelled after step " + std::to_string(result.stepsCompleted) + "/" + std::to_string(a.decoding.steps) +
                     "; nothing written");
 
+    if (!result.readings.front().swaps.empty())
+        std::printf("read as \"%s\" (words the model's captions lacked: %s)\n", result.readings.front().text.c_str(),
+                    lexicon::swapList(result.readings.front().swaps).c_str());
     for (const generate::GeneratedMotion& g : result.motions) {
         const fs::path path = outputPath(a.out, g.sample, a.batch);
         motion::writeBvh(g.motion, path);
@@ -110,17 +115,12 @@ void addGenerateCommands(CLI::App& app) {
     cmd->add_option("--model", a.model, "model directory (default: the shipped assets/models/default)");
     cmd->add_option("--device", a.device, "cpu or cuda")->check(CLI::IsMember({"cpu", "cuda"}));
     cmd->add_option("--seed", a.decoding.seed, "random seed (same seed, same motion)");
-    cmd->add_option("--steps", a.decoding.steps, "decoding steps L")->check(CLI::Range(1, 1000));
-    cmd->add_option("--cfg", a.decoding.guidanceScale, "classifier-free guidance scale (1 = conditional only)");
-    cmd->add_option("--temperature", a.decoding.temperature, "sampling temperature (> 0)")->check(CLI::PositiveNumber);
-    cmd->add_option("--choice-temperature", a.decoding.choiceTemperature, "Gumbel noise on which slots are fixed first (MaskGIT; 0 = the most confident)")
-        ->check(CLI::NonNegativeNumber);
-    cmd->add_option("--top-k-ratio", a.decoding.topKRatio, "drop this fraction of the least likely codes, in [0, 1)")
-        ->check(CLI::Range(0.0, 0.999));
+    addDecodeFlags(*cmd, a.decoding);
     cmd->add_option("--batch", a.batch, "motions to generate at once from the prompt")->check(CLI::Range(1, 256));
     cmd->add_option("--threads", a.threads, "CPU threads (default: torch's)")->check(CLI::PositiveNumber);
     cmd->add_flag("--no-refine", a.noRefine, "skip the root refiner");
     cmd->add_flag("--no-plant-feet", a.noPlantFeet, "skip foot planting (feet held where the model's contact dims say they are down)");
+    cmd->add_flag("--literal", a.literal, "give the text encoder the prompt as written (no rewording into the words of the model's captions)");
     cmd->callback([] { run(a); });
 }
 

@@ -163,6 +163,21 @@ void addTrainCommands(CLI::App& app) {
     addStage(group, train::Stage::Evaluator,
              "Train the motion-text evaluator of `momask eval benchmark` in its own model directory",
              "{\"training\": {...}, \"evaluator\": {...}, \"text_tokenizer\": {\"vocab_size\": N}}");
+
+    static TrainArgs words;
+    CLI::App* cmd = group->add_subcommand(
+        "words", "Write caption_words.txt (the words the text encoder learnt, which generation rewords prompts into) for a model "
+                 "trained before the file existed, from its training data");
+    cmd->add_option("--data", words.data, "the dataset the model's transformer was trained on")->required();
+    cmd->add_option("--model", words.model, "model directory")->required()->check(CLI::ExistingDirectory);
+    cmd->add_option("--threads", words.threads, "CPU threads for torch (default 2)")->check(CLI::PositiveNumber);
+    cmd->callback([] {
+        train::StageRequest request;
+        request.data = words.data;
+        request.model = words.model;
+        if (words.threads > 0) request.threads = words.threads;
+        std::printf("wrote %s\n", train::writeCaptionWords(request).c_str());
+    });
 }
 
 }  // namespace momask::cli

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "engine/generate/DecodeOptions.h"
+#include "engine/lexicon/PromptReworder.h"
 #include "engine/motion/Motion.h"
 
 namespace momask::generate {
@@ -15,6 +16,8 @@ struct GenerationOptions {
     bool refine = true;         // apply the model's root refiner when it has one (spec §4.4)
     bool plantFeet = true;      // hold each foot still where the model's own contact dims say it is down
                                 // (FootPlanter, two-bone IK on the legs), after the refiner
+    bool rewordPrompts = true;  // read each prompt in the words the model's captions had, when the model
+                                // has caption_words.txt (PromptReworder.h: "hoists" -> "lifts")
 
     void validate() const;      // throws momask::Error naming the option
 };
@@ -59,6 +62,8 @@ struct GenerationResult {
     int frames = 0;                        // frames of every motion
     bool refined = false;                  // the root refiner was applied
     bool feetPlanted = false;              // the feet were planted (GenerationOptions::plantFeet)
+    std::vector<lexicon::Rewording> readings;   // per prompt, what the text encoder read (GenerationOptions::
+                                                // rewordPrompts; the prompt itself, no swaps, when off)
     std::vector<GeneratedMotion> motions;  // prompt-major (p0 s0, p0 s1, ..., p1 s0, ...); empty when cancelled
                                            // (inpainting: the whole clip per variant)
     GenerationTimings timings;

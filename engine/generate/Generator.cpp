@@ -77,10 +77,15 @@ int Generator::framesFor(double seconds) const {
 }
 
 DecodeRequest Generator::textRequest(const std::vector<std::string>& prompts, int samples, int latentLength,
-                                     GenerationTimings& timings) {
+                                     const GenerationOptions& options, GenerationResult& result) {
     model::MotionModel& m = *model_;
     const auto start = Clock::now();
-    const model::TextFeatures text = m.textEncoder()->encode(prompts);
+    std::vector<std::string> read;
+    for (const std::string& prompt : prompts) {
+        result.readings.push_back(options.rewordPrompts && m.reworder() ? m.reworder()->reword(prompt) : lexicon::Rewording{prompt, {}});
+        read.push_back(result.readings.back().text);
+    }
+    const model::TextFeatures text = m.textEncoder()->encode(read);
     const auto count = static_cast<int64_t>(prompts.size());
     const torch::Tensor rowPrompt = torch::arange(count, torch::kInt64).repeat_interleave(samples).to(m.device());
     DecodeRequest r;
@@ -88,7 +93,7 @@ DecodeRequest Generator::textRequest(const std::vector<std::string>& prompts, in
     r.textPadding = text.padding.index_select(0, rowPrompt);
     r.latentLengths = torch::full({count * samples}, latentLength, torch::kInt64);
     finishDeviceWork(m.device());
-    timings.textEncodingMs = millisecondsSince(start);
+    result.timings.textEncodingMs = millisecondsSince(start);
     return r;
 }
 
@@ -178,7 +183,7 @@ GenerationResult Generator::generate(const GenerationRequest& request, const Pro
     const int latentLength = result.frames / m.tokenizer()->config().downFactor();
     torch::InferenceMode inference;
 
-    const DecodeRequest decodeRequest = textRequest(request.prompts, samples, latentLength, result.timings);
+    const DecodeRequest decodeRequest = textRequest(request.prompts, samples, latentLength, request.options, result);
     std::vector<motion::Motion> motions =
         decodeMotions(decodeRequest, request.options, latentLength, result.frames, result, onStep, cancel);
     for (size_t i = 0; i < motions.size(); ++i)
@@ -224,7 +229,7 @@ GenerationResult Generator::inpaint(const InpaintRequest& request, const Progres
     for (size_t s = 0; s < keep.size(); ++s) keepMask[0][static_cast<int64_t>(s)] = static_cast<bool>(keep[s]);
     const double encodingMs = millisecondsSince(start);
 
-    DecodeRequest decodeRequest = textRequest({request.prompt}, samples, latentLength, result.timings);
+    DecodeRequest decodeRequest = textRequest({request.prompt}, samples, latentLength, request.options, result);
     result.timings.textEncodingMs += encodingMs;
     decodeRequest.keepMask = keepMask.repeat({samples, 1});
     decodeRequest.keepTokens = flat.masked_fill(~keepMask, 0).repeat({samples, 1});

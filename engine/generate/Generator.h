@@ -1,6 +1,7 @@
 #pragma once
 // Text to motion with a loaded model (ARCHITECTURE "The way data flows"):
-//   prompts -> TextEncoder (once per distinct prompt) -> MaskedDecoder (L steps, CFG; one batch of
+//   prompts -> PromptReworder (words the captions lacked -> their nearest WordNet neighbour the
+//   captions had, when the model has caption_words.txt) -> TextEncoder (once per distinct prompt) -> MaskedDecoder (L steps, CFG; one batch of
 //   prompts x samplesPerPrompt) -> MotionTokenizer::decode -> de-normalise (FeatureStats) ->
 //   FeatureCodec::decode (canonical placement: root starts at XZ = 0 facing +Z, floor at y = 0)
 //   -> optional root refiner (spec §4.4: re-extract features from the decoded motion, normalise,
@@ -47,8 +48,10 @@ public:
                              const std::atomic<bool>* cancel = nullptr);
 
 private:
-    // Text features for `prompts`, each repeated `samples` times, with latent length n per row.
-    DecodeRequest textRequest(const std::vector<std::string>& prompts, int samples, int latentLength, GenerationTimings& timings);
+    // Text features for `prompts` (reworded as `options` ask; result.readings), each repeated
+    // `samples` times, with latent length n per row; sets result.timings.textEncodingMs.
+    DecodeRequest textRequest(const std::vector<std::string>& prompts, int samples, int latentLength,
+                              const GenerationOptions& options, GenerationResult& result);
     // Masked decoding of `request`, then motionsFromTokens; sets the result's status, steps and
     // timings. Empty (status Cancelled) when cancelled.
     std::vector<motion::Motion> decodeMotions(const DecodeRequest& request, const GenerationOptions& options, int latentLength,

@@ -17,6 +17,7 @@ PartInfo info(ModelPart part) {
         case ModelPart::Transformer: return {"transformer.safetensors", "momask train transformer"};
         case ModelPart::Refiner: return {"refiner.safetensors", "momask train refiner"};
         case ModelPart::Evaluator: return {"evaluator.safetensors", "momask train evaluator"};
+        case ModelPart::CaptionWords: return {"caption_words.txt", "momask train words"};
     }
     throw Error("unknown model part");
 }

@@ -5,6 +5,8 @@
 //                            one section per part, each written by that part's trainer
 //   stats.safetensors       feature mean/std (FeatureStats)
 //   tokenizer.model         sentencepiece model of the captions
+//   caption_words.txt       the words of those captions with their counts (CaptionVocabulary.h; optional:
+//                           without it prompts are read as written, not reworded)
 //   tokenizer.safetensors   MotionTokenizer weights + codebook
 //   text_encoder.safetensors, transformer.safetensors, refiner.safetensors (optional)
 //   evaluator.safetensors   the motion-text evaluator (its own directory: stats, tokenizer.model, this)
@@ -21,7 +23,7 @@
 
 namespace momask::model {
 
-enum class ModelPart { Stats, TextTokenizer, MotionTokenizer, TextEncoder, Transformer, Refiner, Evaluator };
+enum class ModelPart { Stats, TextTokenizer, MotionTokenizer, TextEncoder, Transformer, Refiner, Evaluator, CaptionWords };
 
 class ModelDirectory {
 public:

@@ -89,6 +89,9 @@ MotionModel MotionModel::load(const fs::path& path, InferenceDevice device) {
         m.refiner_->load(dir.file(ModelPart::Refiner));
         requireEqual(dir, "refiner.feature_dim", m.refiner_->config().featureDim, layout.dim(), "the skeleton's feature dim");
     }
+    if (dir.has(ModelPart::CaptionWords) && lexicon::WordNet::instance())
+        m.reworder_ = std::make_shared<const lexicon::PromptReworder>(
+            lexicon::CaptionVocabulary::load(dir.file(ModelPart::CaptionWords)), *lexicon::WordNet::instance());
 
     m.device_ = device == InferenceDevice::Cuda ? torch::Device(torch::kCUDA) : torch::Device(torch::kCPU);
     std::vector<torch::nn::Module*> modules = {m.textEncoder_.get(), m.tokenizer_.get(), m.transformer_.get()};

@@ -1,7 +1,8 @@
 #pragma once
 // Every part of a model directory (ModelDirectory.h), loaded together for inference: the
 // sentencepiece caption tokenizer and text encoder, the motion tokenizer, the masked transformer,
-// the feature statistics and codec, and the root refiner when the directory has one.
+// the feature statistics and codec, the root refiner when the directory has one, and the prompt
+// reworder when it has caption_words.txt and WordNet's data is installed.
 //
 // Weights are read into CPU float32 modules whatever device and dtype they were trained with, then
 // moved to the requested device (CUDA only when torch::cuda::is_available()). Every module is put
@@ -14,12 +15,14 @@
 //
 // Modules are not thread-safe: run one inference at a time per MotionModel.
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include <torch/torch.h>
 
 #include "engine/features/FeatureCodec.h"
 #include "engine/features/FeatureStats.h"
+#include "engine/lexicon/PromptReworder.h"
 #include "engine/model/MaskedTransformer.h"
 #include "engine/model/ModelDirectory.h"
 #include "engine/model/MotionTokenizer.h"
@@ -52,6 +55,8 @@ public:
     MaskedTransformer& transformer() { return transformer_; }
     bool hasRefiner() const { return !refiner_.is_empty(); }
     RootRefiner& refiner() { return refiner_; }   // empty (nullptr) without refiner.safetensors
+    // The model's caption words with WordNet; nullptr without caption_words.txt or WordNet's data.
+    const lexicon::PromptReworder* reworder() const { return reworder_.get(); }
 
 private:
     MotionModel(ModelDirectory directory, float fps, features::FeatureCodec codec);
@@ -65,6 +70,7 @@ private:
     MotionTokenizer tokenizer_{nullptr};
     MaskedTransformer transformer_{nullptr};
     RootRefiner refiner_{nullptr};
+    std::shared_ptr<const lexicon::PromptReworder> reworder_;
 };
 
 // The model directory the product ships, relative to the directory of the running executable:

@@ -11,6 +11,7 @@
 #include "engine/data/IrrelevantDetail.h"
 #include "engine/features/FeatureCodec.h"
 #include "engine/features/FeatureStats.h"
+#include "engine/lexicon/CaptionVocabulary.h"
 #include "engine/model/JsonFields.h"
 #include "engine/model/MaskedTransformer.h"
 #include "engine/model/ModelDirectory.h"
@@ -197,7 +198,10 @@ void trainTextTokenizer(const StageRequest& request, const model::ModelDirectory
     const int vocabulary = text.getOr<int>("vocab_size", kDefaultTextVocabulary);
     text.rejectUnknown();
     model::TextTokenizer::train(captions, vocabulary, dir.file(model::ModelPart::TextTokenizer));
-    note(request.console, "caption tokenizer: trained on %zu captions (at most %d pieces)", captions.size(), vocabulary);
+    const lexicon::CaptionVocabulary words = lexicon::CaptionVocabulary::fromCaptions(captions);
+    words.save(dir.file(model::ModelPart::CaptionWords));
+    note(request.console, "caption tokenizer: trained on %zu captions (at most %d pieces, %zu distinct words)", captions.size(),
+         vocabulary, words.size());
 }
 
 // The same when the model has none; true when it did.
@@ -249,6 +253,17 @@ std::vector<std::string> vocabularyCorpus(const TokenCrops& crops) {
     return corpus;
 }
 
+model::TokenizerConfig trainedTokenizerConfig(const model::ModelDirectory& dir) {
+    dir.require(model::ModelPart::MotionTokenizer);
+    return model::TokenizerConfig::fromJson(dir.section("tokenizer"), dir.configFile().string() + ": tokenizer");
+}
+
+model::MotionTokenizer trainedTokenizer(const model::ModelDirectory& dir) {
+    model::MotionTokenizer tokenizer(trainedTokenizerConfig(dir));
+    tokenizer->load(dir.file(model::ModelPart::MotionTokenizer));
+    return tokenizer;
+}
+
 StageReport tokenizerStage(const StageRequest& request, const model::ModelDirectory& dir) {
     checkSections(request.overrides, {"training", "tokenizer", "text_tokenizer"}, Stage::Tokenizer);
     Prepared p = prepare(Stage::Tokenizer, request, dir, false);
@@ -277,11 +292,8 @@ StageReport transformerStage(const StageRequest& request, const model::ModelDire
                   Stage::Transformer);
     if (request.startFromModel && !request.hfT5.empty())
         throw Error("--t5: a model being fine-tuned keeps its own text encoder");
-    dir.require(model::ModelPart::MotionTokenizer);
-    const model::TokenizerConfig tokenizerConfig =
-        model::TokenizerConfig::fromJson(dir.section("tokenizer"), dir.configFile().string() + ": tokenizer");
-    model::MotionTokenizer tokenizer(tokenizerConfig);
-    tokenizer->load(dir.file(model::ModelPart::MotionTokenizer));
+    const model::TokenizerConfig tokenizerConfig = trainedTokenizerConfig(dir);
+    model::MotionTokenizer tokenizer = trainedTokenizer(dir);
     Prepared p = prepare(Stage::Transformer, request, dir, true);
 
     const bool fromModel = request.startFromModel && !p.checkpoint;
@@ -453,6 +465,27 @@ StageReport runStage(Stage stage, const StageRequest& given) {
         case Stage::Evaluator: return evaluatorStage(request, dir);
     }
     throw Error("unknown training stage");
+}
+
+fs::path writeCaptionWords(const StageRequest& request) {
+    const model::ModelDirectory dir(request.model);
+    dir.require(model::ModelPart::TextTokenizer);
+    dir.require(model::ModelPart::Transformer);
+    model::MotionTokenizer tokenizer = trainedTokenizer(dir);
+    // The transformer run's own options (its seed draws the crops and their captions).
+    StageRequest asTrained = request;
+    asTrained.resume = false;
+    const json runs = dir.hasSection("training") ? dir.section("training") : json::object();
+    if (runs.contains("transformer") && runs["transformer"].contains("options"))
+        asTrained.overrides["training"] = runs["transformer"]["options"];
+    Prepared p = prepare(Stage::Transformer, asTrained, dir, true);
+    const TokenCrops crops(p.data.train, p.data.stats, *p.codec, tokenizer, cropOptions(asTrained, dir, p.options), "train");
+    const std::vector<std::string> corpus = vocabularyCorpus(crops);
+    const lexicon::CaptionVocabulary words = lexicon::CaptionVocabulary::fromCaptions(corpus);
+    words.save(dir.file(model::ModelPart::CaptionWords));
+    note(request.console, "caption words: %zu distinct words in %zu captions of %lld crops", words.size(), corpus.size(),
+         static_cast<long long>(crops.size()));
+    return dir.file(model::ModelPart::CaptionWords);
 }
 
 }  // namespace momask::train

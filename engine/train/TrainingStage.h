@@ -10,11 +10,14 @@
 //                writes tokenizer.model, stats.safetensors, tokenizer.safetensors.
 //   transformer  needs tokenizer.safetensors (and tokenizer.model unless a HF T5 is given);
 //                trains the masked transformer with our text encoder (jointly) or a frozen HF T5;
-//                writes transformer.safetensors and text_encoder.{json,safetensors}.
+//                writes transformer.safetensors and text_encoder.{json,safetensors} (and, when it
+//                trains the caption tokenizer anew on the crops' captions, tokenizer.model and
+//                caption_words.txt).
 //   refiner      trains the root refiner; writes refiner.safetensors.
 //   evaluator    the motion-text evaluator, in its own model directory: trains its caption
 //                tokenizer and computes stats.safetensors when absent (as the tokenizer stage);
 //                writes tokenizer.model, stats.safetensors, evaluator.safetensors.
+// A stage that trains the caption tokenizer also writes caption_words.txt, the words of its captions.
 // Every stage records the skeleton, fps, "features" ({"layout_version", "joints", "dim"}), its
 // part's config section and a "training" entry ({"<stage>": {"options", "steps", "seconds",
 // "stopped", "best_val_loss", "val_metrics", "parameters", "data"}}) in config.json. Statistics
@@ -89,5 +92,11 @@ data::Dataset loadStageDataset(const std::filesystem::path& path, const std::fil
 // Throws momask::Error for user errors (missing inputs, bad overrides, a checkpoint that does not
 // match); the message names the file or field.
 StageReport runStage(Stage stage, const StageRequest& request);
+
+// caption_words.txt (CaptionVocabulary.h) for a model whose transformer was trained before the
+// caption tokenizer wrote it: the captions of its train crops drafted again from `request.data` with
+// the run's recorded options and "transformer_crops" (same seed, same captions) and the
+// irrelevant-detail sample the vocabulary was trained on. Returns the file written.
+std::filesystem::path writeCaptionWords(const StageRequest& request);
 
 }  // namespace momask::train

@@ -13,6 +13,7 @@
 #include "GeneratorTestModel.h"
 #include "TestData.h"
 #include "engine/motion/ForwardKinematics.h"
+#include "engine/model/ModelDirectory.h"
 #include "engine/timeline/FootPlanter.h"
 #include "engine/util/Error.h"
 
@@ -237,6 +238,30 @@ TEST_F(GeneratorTest, PlantingHoldsAnklesStillAndChangesOnlyTheLegs) {
         }
     }
     EXPECT_GT(held, 0) << "no frame where planting held a sliding foot";
+}
+
+TEST_F(GeneratorTest, APromptIsReadInTheWordsOfTheModelsCaptionsWhenItHasThem) {
+    if (!lexicon::WordNet::instance()) GTEST_SKIP() << "WordNet's data is not installed (Debian wordnet-base)";
+    Generator literal(model);
+    EXPECT_EQ(literal.model().reworder(), nullptr);   // no caption_words.txt
+    EXPECT_TRUE(literal.generate(request({"a person strolls"})).readings.front().swaps.empty());
+
+    const std::filesystem::path dir = model->directory().path();
+    lexicon::CaptionVocabulary::fromCaptions(std::vector<std::string>(20, "a person walks"))
+        .save(model::ModelDirectory(dir).file(model::ModelPart::CaptionWords));
+    Generator reworded(std::make_shared<model::MotionModel>(model::MotionModel::load(dir)));
+    const GenerationResult r = reworded.generate(request({"a person strolls"}));
+    ASSERT_EQ(r.readings.size(), 1u);
+    EXPECT_EQ(r.readings[0].text, "a person walks");
+    ASSERT_EQ(r.readings[0].swaps.size(), 1u);
+    // The text encoder got the reworded prompt: the motion is the one of the captions' wording.
+    const GenerationResult same = literal.generate(request({"a person walks"}));
+    EXPECT_LT(difference(r.motions[0].motion, same.motions[0].motion).rotation, 1e-5);
+    GenerationRequest off = request({"a person strolls"});
+    off.options.rewordPrompts = false;
+    const GenerationResult asWritten = reworded.generate(off);
+    EXPECT_EQ(asWritten.readings[0].text, "a person strolls");
+    EXPECT_TRUE(asWritten.readings[0].swaps.empty());
 }
 
 TEST_F(GeneratorTest, EmptyPromptsAndBadOptionsAreClearErrors) {

@@ -1,0 +1,16 @@
+#include "app/cli/DecodeFlags.h"
+
+namespace momask::cli {
+
+void addDecodeFlags(CLI::App& cmd, generate::DecodeOptions& decoding) {
+    cmd.add_option("--steps", decoding.steps, "decoding steps L")->check(CLI::Range(1, 1000));
+    cmd.add_option("--cfg", decoding.guidanceScale, "classifier-free guidance scale (1 = conditional only)");
+    cmd.add_option("--temperature", decoding.temperature, "sampling temperature (> 0)")->check(CLI::PositiveNumber);
+    cmd.add_option("--choice-temperature", decoding.choiceTemperature,
+                   "Gumbel noise on which slots are fixed first (MaskGIT; 0 = the most confident)")
+        ->check(CLI::NonNegativeNumber);
+    cmd.add_option("--top-k-ratio", decoding.topKRatio, "drop this fraction of the least likely codes, in [0, 1)")
+        ->check(CLI::Range(0.0, 0.999));
+}
+
+}  // namespace momask::cli
