@@ -261,6 +261,31 @@ void makeNamesUnique(std::vector<std::string>& names) {
     }
 }
 
+// A skinned mesh of at most 2^24 vertices and 2^26 triangle corners. Primitives may share accessors,
+// so the file's bytes do not bound their sum: it is added up from the accessors' counts before any
+// vertex is read.
+constexpr uint64_t kMaxVertices = uint64_t{1} << 24, kMaxCorners = uint64_t{1} << 26;
+
+void checkMeshSize(const tinygltf::Model& model) {
+    const auto countOf = [&](int accessor) -> uint64_t {
+        return accessor >= 0 && accessor < static_cast<int>(model.accessors.size()) ? model.accessors[accessor].count : 0;
+    };
+    uint64_t vertices = 0, corners = 0;
+    for (const tinygltf::Node& node : model.nodes) {
+        if (node.skin != 0 || node.mesh < 0 || node.mesh >= static_cast<int>(model.meshes.size())) continue;
+        for (const tinygltf::Primitive& prim : model.meshes[node.mesh].primitives) {
+            if (prim.mode != -1 && prim.mode != TINYGLTF_MODE_TRIANGLES) continue;
+            const auto position = prim.attributes.find("POSITION");
+            const uint64_t count = position == prim.attributes.end() ? 0 : countOf(position->second);
+            vertices += std::min(count, kMaxVertices + 1);   // each term bounded: the sums cannot wrap
+            corners += std::min(prim.indices >= 0 ? countOf(prim.indices) : count, kMaxCorners + 1);
+            if (vertices > kMaxVertices || corners > kMaxCorners)
+                throw bad("the triangle primitives of the meshes using skin 0 hold more than " + std::to_string(kMaxVertices) + " vertices or " +
+                          std::to_string(kMaxCorners) + " triangle corners, the most that are read");
+        }
+    }
+}
+
 SkinnedMesh convert(const tinygltf::Model& model, const GltfReadOptions& options) {
     if (model.skins.empty()) throw bad("no skin (not a skinned character)");
     const tinygltf::Skin& skin = model.skins[0];
@@ -320,6 +345,7 @@ SkinnedMesh convert(const tinygltf::Model& model, const GltfReadOptions& options
     makeNamesUnique(mesh.jointNames);
 
     // Primitives of every mesh node that uses skin 0.
+    checkMeshSize(model);
     std::vector<glm::vec3> positions, normals, colors;
     std::vector<bool> hasNormal;
     std::vector<glm::u16vec4> joints;

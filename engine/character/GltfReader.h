@@ -34,8 +34,9 @@
 // glTF, no skin, no mesh using the skin, a missing attribute, an accessor out of its buffer, a
 // joint index out of range); bad input never crashes. Every offset, length and count is checked
 // against the bytes behind it before anything is allocated (with checked arithmetic); an accessor
-// without a bufferView (zeros, or sparse) may hold at most 2^24 components. Running out of memory
-// is a momask::Error too.
+// without a bufferView (zeros, or sparse) may hold at most 2^24 components, and the skinned mesh at
+// most 2^24 vertices and 2^26 triangle corners (primitives can share accessors, so their sum is
+// checked before any vertex is read). Running out of memory is a momask::Error too.
 #include <filesystem>
 
 #include "engine/character/SkinnedMesh.h"

@@ -435,6 +435,21 @@ TEST(GltfRoundTrip, AccessorCountsAreCheckedBeforeAllocating) {
     EXPECT_LE(test::peakResidentMegabytes() - peakBefore, 256.0);
 }
 
+// Primitives that share accessors multiply the vertices without adding bytes: five of 4,000,000
+// zero-filled vertices loaded 20 million; the sum is capped before any vertex is read.
+TEST(GltfRoundTrip, PrimitivesSharingAccessorsAreCappedBeforeReading) {
+    nlohmann::json gltf = skinnedTriangle(1);
+    for (const char* type : {"VEC3", "VEC4", "VEC4"})
+        gltf["accessors"].push_back({{"componentType", 5126}, {"count", 4000000}, {"type", type}});
+    const nlohmann::json primitive = {{"attributes", {{"POSITION", 3}, {"JOINTS_0", 4}, {"WEIGHTS_0", 5}}}};
+    gltf["accessors"][4]["componentType"] = 5121;
+    gltf["meshes"][0]["primitives"] = std::vector<nlohmann::json>(5, primitive);
+    const double peakBefore = test::peakResidentMegabytes();
+    const std::string e = gltfError(gltf, "shared");
+    EXPECT_TRUE(mentions(e, "shared.gltf: the triangle primitives of the meshes using skin 0 hold more than 16777216 vertices")) << e;
+    EXPECT_LE(test::peakResidentMegabytes() - peakBefore, 256.0);
+}
+
 // Issue 16: a std::bad_alloc (or any other std::exception) left readGltf; run out of memory on
 // purpose, in a child process whose address space is limited, and expect a momask::Error.
 TEST(GltfRoundTripDeathTest, RunningOutOfMemoryIsAnErrorNamingTheFile) {
