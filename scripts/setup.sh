@@ -8,6 +8,7 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config
   libtorch-dev libopenblas0-openmp          # OpenBLAS is mandatory: the reference BLAS is 33x slower
   libsentencepiece-dev
+  wordnet-dev wordnet-base                  # WordNet 3.0: prompts reworded into the words the model learnt
   libglfw3-dev libimgui-dev libglm-dev libtinygltf-dev libstb-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev
   xvfb xauth libgl1-mesa-dri mesa-utils      # headless rendering for the app's tests

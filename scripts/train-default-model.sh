@@ -39,7 +39,7 @@ stage transformer 3600 "${TRANSFORMER_MINUTES:-75}" '{"training": {"learning_rat
 
 out="$root/assets/models/default"
 mkdir -p "$out"
-for f in config.json stats.safetensors tokenizer.model tokenizer.safetensors transformer.safetensors \
+for f in config.json stats.safetensors tokenizer.model caption_words.txt tokenizer.safetensors transformer.safetensors \
          text_encoder.safetensors text_encoder.json refiner.safetensors; do
     [ -f "$model/$f" ] && cp "$model/$f" "$out/$f"
 done

@@ -121,7 +121,7 @@ std::string PromptReworder::replacement(const std::string& word) const {
     std::stable_sort(readings.begin(), readings.end(), [](const Reading& a, const Reading& b) {
         return a.lemma.size() != b.lemma.size() ? a.lemma.size() > b.lemma.size() : a.tagged > b.tagged;
     });
-    // Its own lemma in a form the captions had ("wave" -> "waves", "halted" -> "halt").
+    // Its own lemma in a form the captions had ("ran" -> "runs", "held" -> "holds").
     for (const Reading& r : readings) {
         if (lightLemma(r.lemma)) continue;
         const std::string same = knownWord(r.lemma, r.pos, formOf(word, r.lemma));
@@ -146,12 +146,27 @@ std::string swapList(const std::vector<WordSwap>& swaps) {
     return out;
 }
 
+bool PromptReworder::sharesKnownStem(const std::string& word) const {
+    // Sentencepiece reads such a word as a known stem and a suffix ("deep" as in "deeply",
+    // "straightens" as "straight"), and the model learnt that stem: keep it rather than swap in a
+    // synonym of one sense ("deep" -> "heavy").
+    for (const auto& [known, count] : vocabulary_.counts()) {
+        if (count < kKnownCount) continue;
+        const size_t shorter = std::min(word.size(), known.size());
+        size_t common = 0;
+        while (common < shorter && word[common] == known[common]) ++common;
+        if (common >= 4 && common + 2 >= shorter) return true;
+    }
+    return false;
+}
+
 Rewording PromptReworder::reword(const std::string& prompt) const {
     Rewording out;
     for (const TextPiece& piece : textPieces(prompt)) {
         const std::string word = lowerCase(piece.text);
         std::string to;
-        if (piece.word && word.size() >= 3 && !known(word) && !functionWords().count(word)) to = replacement(word);
+        if (piece.word && word.size() >= 3 && !known(word) && !functionWords().count(word) && !sharesKnownStem(word))
+            to = replacement(word);
         if (to.empty()) {
             out.text += piece.text;
             continue;

@@ -2,8 +2,9 @@
 // Puts a prompt into the words a model knows. Our text encoder learnt only the words of its training
 // captions (CaptionVocabulary.h; 652 distinct words for the shipped model), so "hoists his right
 // hand" or "sprints" reach it as pieces it never saw. Each word the captions had fewer than
-// kKnownCount times is replaced
-//   - by its own lemma in a form the captions had ("wave" -> "waves", "halted" -> "halt"), else
+// kKnownCount times and that shares no stem with a known one (sentencepiece already reads "deep"
+// through "deeply", "straightens" through "straight") is replaced
+//   - by its own lemma in a form the captions had ("ran" -> "runs", "held" -> "holds"), else
 //   - when its likeliest reading is a verb, adjective or adverb, by the nearest WordNet neighbour
 //     (WordNet.h: synonyms, then hypernyms) they had, inflected as the word was: "hoists" ->
 //     "lifts", "sprinting" -> "running", "swivels" -> "turns", "retreats" -> "backs away".
@@ -52,6 +53,8 @@ private:
     std::string knownSurface(const std::string& lemma, PartOfSpeech pos, Form form, PartOfSpeech sourcePos) const;
     std::string knownWord(const std::string& lemma, PartOfSpeech pos, Form form) const;
     std::string replacement(const std::string& word) const;   // "" when none
+    // A known word and `word` agree but for their last two letters at most, over 4 letters or more.
+    bool sharesKnownStem(const std::string& word) const;
 
     CaptionVocabulary vocabulary_;
     const WordNet& wordNet_;

@@ -46,8 +46,8 @@ TEST_F(PromptReworderTest, UnknownVerbsBecomeTheirNearestKnownNeighbourInTheSame
 }
 
 TEST_F(PromptReworderTest, AWordWhoseLemmaTheCaptionsHadInAnotherFormTakesThatForm) {
-    EXPECT_EQ(reworder("a person waves").reword("a person gives a wave").text, "a person gives a waves");
-    EXPECT_EQ(reworder("walks").reword("walking").text, "walks");
+    EXPECT_EQ(reworder("a person runs").reword("a person ran").text, "a person runs");
+    EXPECT_EQ(reworder("holds the hand up").reword("held the hand up").text, "holds the hand up");
 }
 
 TEST_F(PromptReworderTest, ACollocationIsInflectedOnItsHeadWord) {
@@ -61,6 +61,11 @@ TEST_F(PromptReworderTest, WordsWithoutAKnownNeighbourAndFunctionWordsStayAsWrit
     EXPECT_EQ(reworder("a person moves").reword("a startled person").text, "a startled person");
     // Only the prompt says a side: "departing" (leave, left) is not read as "left".
     EXPECT_EQ(reworder("a person left").reword("a departing person").text, "a departing person");
+}
+
+TEST_F(PromptReworderTest, AWordThatSharesAStemWithAKnownWordStaysForSentencepieceToRead) {
+    EXPECT_EQ(reworder("a person bows deeply").reword("a deep bow").text, "a deep bows");   // "bow": its own lemma
+    EXPECT_EQ(reworder("a person stands straight").reword("she straightens").text, "she straightens");
 }
 
 TEST_F(PromptReworderTest, CaptionWordsSeenTooRarelyCountAsUnknown) {

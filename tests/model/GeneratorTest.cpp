@@ -226,7 +226,9 @@ TEST_F(GeneratorTest, PlantingHoldsAnklesStillAndChangesOnlyTheLegs) {
     for (int t = 0; t < a.frameCount(); ++t) {
         EXPECT_LT(glm::length(a.rootPosition(t) - b.rootPosition(t)), 1e-5f) << t;
         for (int j = 0; j < a.jointCount(); ++j)
-            if (!leg[static_cast<size_t>(j)]) EXPECT_GT(std::abs(glm::dot(a.localRotation(t, j), b.localRotation(t, j))), 1.0f - 1e-6f) << t << " " << j;
+            if (!leg[static_cast<size_t>(j)]) {
+                EXPECT_GT(std::abs(glm::dot(a.localRotation(t, j), b.localRotation(t, j))), 1.0f - 1e-6f) << t << " " << j;
+            }
         if (t == 0) continue;
         const motion::GlobalPose before = motion::forwardKinematics(b, t - 1), now = motion::forwardKinematics(b, t);
         const motion::GlobalPose rawBefore = motion::forwardKinematics(a, t - 1), rawNow = motion::forwardKinematics(a, t);
