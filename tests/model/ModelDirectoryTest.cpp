@@ -55,4 +55,15 @@ TEST(ModelDirectory, BrokenConfigIsAClearError) {
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("skeleton[0].offset"), std::string::npos) << e.what();
     }
+    // A parent index is checked before it is narrowed: 4294967296 would be joint 0 as an int.
+    for (const char* parent : {"4294967296", "18446744073709551615", "1", "-2", "0.5"}) {
+        writeFileAtomically(root / "config.json", std::string(R"({"skeleton": [{"name": "Hips", "parent": -1, "offset": [0, 1, 0]},)") +
+                                                      R"({"name": "Spine", "parent": )" + parent + R"(, "offset": [0, 1, 0]}]})");
+        try {
+            dir.skeleton();
+            ADD_FAILURE() << "parent " << parent << " was accepted";
+        } catch (const Error& e) {
+            EXPECT_NE(std::string(e.what()).find("skeleton[1].parent"), std::string::npos) << e.what();
+        }
+    }
 }
