@@ -20,6 +20,7 @@
 #include "engine/train/TransformerTrainer.h"
 #include "engine/util/AtomicFile.h"
 #include "engine/util/Error.h"
+#include "engine/util/StagedFolder.h"
 
 namespace momask::train {
 
@@ -61,22 +62,23 @@ TransformerScore scoreModel(const fs::path& modelDir, const FeatureClips& clips,
     return {v.loss, v.metrics.at("accuracy")};
 }
 
-ModelScores scoreBoth(const FineTuneRequest& r, const FeatureClips& clips, const TrainingOptions& options) {
+// `tuned`: the model directory being written (OUT, or its partial folder).
+ModelScores scoreBoth(const FineTuneRequest& r, const fs::path& tuned, const FeatureClips& clips, const TrainingOptions& options) {
     ModelScores s;
     s.clips = static_cast<int>(clips.clips.size());
     s.base = scoreModel(r.base, clips, options);
-    s.tuned = scoreModel(r.out, clips, options);
+    s.tuned = scoreModel(tuned, clips, options);
     return s;
 }
 
-json generatedScores(const FineTuneRequest& r, const data::Dataset& local) {
+json generatedScores(const FineTuneRequest& r, const fs::path& tunedDir, const data::Dataset& local) {
     benchmark::EvaluatorSpace space = benchmark::EvaluatorSpace::load(r.evaluator);
     const FeatureClips val = prepareSplit(local, data::Split::Val, space.codec(), space.stats(), r.threads);
     generate::DecodeOptions decoding;
     decoding.steps = 10;   // as `momask eval benchmark`
     benchmark::RealSource real;
     benchmark::GeneratedSource parent("parent", std::make_shared<model::MotionModel>(model::MotionModel::load(r.base)), decoding, space);
-    benchmark::GeneratedSource tuned("fine-tuned", std::make_shared<model::MotionModel>(model::MotionModel::load(r.out)), decoding,
+    benchmark::GeneratedSource tuned("fine-tuned", std::make_shared<model::MotionModel>(model::MotionModel::load(tunedDir)), decoding,
                                      space);
     benchmark::BenchmarkOptions options;
     options.repeats = kGeneratedRepeats;
@@ -174,18 +176,35 @@ FineTuneReport fineTune(const FineTuneRequest& r) {
         throw Error(r.out.string() + ": the fine-tuned model needs its own directory, not the base model's");
     if (!(r.replayShare >= 0.0 && r.replayShare < 1.0))
         throw Error("--replay-share " + std::to_string(r.replayShare) + ": must be in [0, 1)");
-    const bool continuing = r.resume && hasCheckpoint(r.out / "training" / "transformer" / "latest");
-    if (!continuing) {
-        if (fs::exists(r.out) && !fs::is_empty(r.out))
-            throw Error(r.out.string() + ": already exists; choose a new directory, or resume a stopped fine-tune into it");
-        copyModelFiles(r.base, r.out);
-    }
-
+    if (!(r.valFraction > 0.0 && r.valFraction < 1.0))
+        throw Error("--val-share " + std::to_string(r.valFraction) + ": must be in (0, 1)");
+    if (r.steps < 1) throw Error("--steps " + std::to_string(r.steps) + ": must be at least 1");
+    if (!(r.minutes >= 0.0)) throw Error("--minutes " + std::to_string(r.minutes) + ": must be >= 0 (0: no time limit)");
+    if (!(r.learningRate > 0.0)) throw Error("--lr " + std::to_string(r.learningRate) + ": must be > 0");
+    if (!r.evaluator.empty() && !fs::is_directory(r.evaluator)) throw Error(r.evaluator.string() + ": no evaluator model directory here");
+    // Everything the run reads is checked before OUT is made: a failed start leaves nothing behind.
+    const auto requireData = [](const fs::path& path) {
+        if (!fs::is_regular_file(path / "dataset.bin") && !fs::is_directory(path))
+            throw Error(path.string() + ": neither a dataset folder (with dataset.bin) nor a folder of takes");
+    };
+    requireData(r.data);
     FineTuneReport report;
     report.replay = baseData(r, base);
+    if (!report.replay.empty()) requireData(report.replay);
+
+    // A new OUT is written in a partial folder beside it and renamed at the end (StagedFolder.h); a
+    // resumed one is written in place, where its checkpoint is.
+    const bool continuing = r.resume && hasCheckpoint(r.out / "training" / "transformer" / "latest");
+    std::optional<StagedFolder> staged;
+    if (!continuing) {
+        staged.emplace(r.out, "choose a new directory, or resume a stopped fine-tune into it");
+        copyModelFiles(r.base, staged->path());
+    }
+    const fs::path work = staged ? staged->path() : r.out;
+
     StageRequest s;
     s.data = r.data;
-    s.model = r.out;
+    s.model = work;
     s.overrides = {{"training", {{"learning_rate", r.learningRate}, {"warmup_steps", std::min(kWarmupSteps, r.steps - 1)},
                                  {"validate_every", r.steps}, {"log_every", 10}}}};
     s.steps = r.steps;
@@ -202,23 +221,23 @@ FineTuneReport fineTune(const FineTuneRequest& r) {
     report.stage = runStage(Stage::Transformer, s);
 
     // Scores of both models, on the same clips and batches.
-    data::Dataset local = loadStageDataset(r.data, r.out / "training" / "dataset", nullptr);
+    data::Dataset local = loadStageDataset(r.data, work / "training" / "dataset", nullptr);
     data::splitByTake(local.clips, r.valFraction, report.stage.options.minFrames);
     std::set<std::string> held;
     for (size_t i : local.indicesOf(data::Split::Val)) held.insert(local.clips[i].source);
     report.valTakes.assign(held.begin(), held.end());
     const features::FeatureCodec codec(local.clips.front().motion.skeleton());
     const features::FeatureStats stats = features::FeatureStats::load(base.file(model::ModelPart::Stats));
-    report.local = scoreBoth(r, prepareSplit(local, data::Split::Val, codec, stats, r.threads), report.stage.options);
+    report.local = scoreBoth(r, work, prepareSplit(local, data::Split::Val, codec, stats, r.threads), report.stage.options);
     if (!report.replay.empty()) {
-        const data::Dataset parentData = loadStageDataset(report.replay, r.out / "training" / "replay", nullptr);
+        const data::Dataset parentData = loadStageDataset(report.replay, work / "training" / "replay", nullptr);
         const FeatureClips test = prepareSplit(parentData, data::Split::Test, codec, stats, r.threads);
-        if (!test.clips.empty()) report.baseTest = scoreBoth(r, test, report.stage.options);
+        if (!test.clips.empty()) report.baseTest = scoreBoth(r, work, test, report.stage.options);
     }
 
-    if (!r.evaluator.empty()) report.generated = generatedScores(r, local);
+    if (!r.evaluator.empty()) report.generated = generatedScores(r, work, local);
 
-    const model::ModelDirectory out(r.out);
+    const model::ModelDirectory out(work);
     json parent = {{"model", fs::absolute(r.base).string()},
                    {"data", fs::absolute(r.data).string()},
                    {"replay", report.replay.empty() ? "" : fs::absolute(report.replay).string()},
@@ -228,8 +247,9 @@ FineTuneReport fineTune(const FineTuneRequest& r) {
     if (report.baseTest) parent["parent_test"] = scoresJson(*report.baseTest);
     if (!report.generated.is_null()) parent["generated"] = report.generated;
     out.setSection("parent", parent);
+    writeFileAtomically(work / "MODEL.md", modelCard(r, report));
+    if (staged) staged->commit();
     report.card = r.out / "MODEL.md";
-    writeFileAtomically(report.card, modelCard(r, report));
     return report;
 }
 

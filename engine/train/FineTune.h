@@ -1,7 +1,12 @@
 #pragma once
 // Fine-tunes a trained model on a user's takes (`momask finetune`):
-//   1. OUT starts as a copy of BASE's model files (not its training/ folder nor its MODEL.md); with
-//      `resume`, OUT's transformer checkpoint continues instead;
+//   0. first every input is checked: BASE's parts, the options, the local data and the base data
+//      (below); a failure here writes nothing;
+//   1. OUT starts as a copy of BASE's model files (not its training/ folder nor its MODEL.md), made
+//      in a partial folder beside OUT (StagedFolder.h) that is renamed to OUT once MODEL.md is
+//      written, so a run that fails leaves no OUT to block its rerun; with `resume`, OUT's
+//      transformer checkpoint continues in place instead (a cancelled run finishes and is renamed,
+//      so its checkpoint in OUT/training/transformer/ is there to resume);
 //   2. the transformer stage (TrainingStage.h) starts from BASE's transformer and text encoder and
 //      trains on the local takes, split by take (data::splitByTake: `valFraction` of the takes
 //      validate), with `replayShare` of every batch's rows drawn from the base data's train split so
@@ -39,7 +44,7 @@ constexpr int kGeneratedRepeats = 10;
 struct FineTuneRequest {
     std::filesystem::path base;      // a trained model directory
     std::filesystem::path data;      // the local takes (plain layout) or a dataset folder
-    std::filesystem::path out;       // the new model directory (must not exist unless resuming)
+    std::filesystem::path out;       // the new model directory (must not exist, or be empty, unless resuming)
     std::filesystem::path replay;    // base data; empty: BASE's recorded transformer data
     std::filesystem::path evaluator; // optional: score generated motions too (step 4)
     double replayShare = 0.5;        // of every batch's rows, in [0, 1); 0: no base data at all

@@ -12,6 +12,7 @@
 #include "TrainerTestData.h"
 #include "engine/data/DatasetCache.h"
 #include "engine/model/ModelDirectory.h"
+#include "engine/train/Checkpoint.h"
 #include "engine/train/FineTuneJob.h"
 #include "engine/util/AtomicFile.h"
 
@@ -122,6 +123,46 @@ TEST_F(FineTune, ClearErrors) {
     FineTuneRequest noParent = request(1e-4, 2);
     noParent.base = base / "missing";
     EXPECT_NE(test::errorOf([&] { fineTune(noParent); }).find("missing"), std::string::npos);
+}
+
+// Issue 16, item 6: a fine-tune that fails leaves no OUT and no partial folder, so the corrected
+// rerun to the same OUT runs.
+TEST_F(FineTune, AFailedRunLeavesNothingBehindAndTheCorrectedRerunRuns) {
+    const auto nothingBehind = [&] {
+        EXPECT_FALSE(fs::exists(out)) << out;
+        for (const fs::directory_entry& entry : fs::directory_iterator(out.parent_path()))
+            EXPECT_EQ(entry.path().filename().string().find(".partial-"), std::string::npos) << entry.path();
+    };
+    // The base model's recorded training data is gone: refused before anything is copied.
+    fs::remove_all(baseData);
+    FineTuneRequest noBaseData = request(3e-3, 2);
+    noBaseData.replay.clear();
+    const std::string message = test::errorOf([&] { fineTune(noBaseData); });
+    EXPECT_NE(message.find("the base model's training data (" + baseData.string() + ") is not on this machine"), std::string::npos)
+        << message;
+    nothingBehind();
+    // Missing local data and bad options: refused up front too.
+    FineTuneRequest noLocal = request(3e-3, 2);
+    noLocal.data = localData / "missing";
+    EXPECT_NE(test::errorOf([&] { fineTune(noLocal); }).find("neither a dataset folder"), std::string::npos);
+    FineTuneRequest noSteps = request(3e-3, 0);
+    EXPECT_NE(test::errorOf([&] { fineTune(noSteps); }).find("--steps 0"), std::string::npos);
+    nothingBehind();
+    // A failure after the model was copied (local takes that give no clip): the partial folder goes.
+    FineTuneRequest noClips = request(3e-3, 2);
+    noClips.data = out.parent_path() / "no-takes";
+    fs::create_directories(noClips.data);
+    EXPECT_NE(test::errorOf([&] { fineTune(noClips); }).find("the dataset has no clips"), std::string::npos);
+    nothingBehind();
+
+    const FineTuneReport report = fineTune(request(3e-3, 2));   // the corrected rerun, same OUT
+    EXPECT_EQ(report.stage.result.step, 2);
+    EXPECT_EQ(report.card, out / "MODEL.md");
+    EXPECT_TRUE(fs::is_regular_file(out / "transformer.safetensors"));
+    EXPECT_TRUE(fs::is_regular_file(out / "MODEL.md"));
+    EXPECT_TRUE(hasCheckpoint(out / "training" / "transformer" / "latest")) << "resumable after the rename";
+    for (const fs::directory_entry& entry : fs::directory_iterator(out.parent_path()))
+        EXPECT_EQ(entry.path().filename().string().find(".partial-"), std::string::npos) << entry.path();
 }
 
 TEST_F(FineTune, RunsOnAWorkerWithLiveProgressAndCancelKeepsAResumableModel) {
