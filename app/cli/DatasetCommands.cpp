@@ -82,7 +82,6 @@ void importTakes(const timeline::TakeImportOptions& options) {
     for (const data::SkippedFile& f : report.skipped) std::printf("skipped %s: %s\n", f.path.c_str(), f.reason.c_str());
     std::printf("imported %zu of %zu takes into %s\n", report.takes.size(), report.takes.size() + report.skipped.size(),
                 options.out.c_str());
-    if (report.takes.empty()) throw Error(options.source.string() + ": no take could be imported");
 }
 
 }  // namespace

@@ -20,6 +20,7 @@
 #include "engine/motion/Bvh.h"
 #include "engine/motion/Resample.h"
 #include "engine/util/Error.h"
+#include "engine/util/StagedFolder.h"
 
 namespace momask::data {
 
@@ -207,13 +208,27 @@ LoadedDataset DatasetBuilder::build(const DatasetScan& scan, const Progress& pro
     out.summary = summarize(dataset);
 
     if (!options_.cacheDir.empty()) {
+        if (dataset.clips.empty()) {
+            std::string reasons;
+            for (size_t i = 0; i < dataset.skipped.size() && i < 3; ++i)
+                reasons += (i ? "; " : ": ") + dataset.skipped[i].path + ": " + dataset.skipped[i].reason;
+            if (dataset.skipped.size() > 3) reasons += "; " + std::to_string(dataset.skipped.size() - 3) + " more";
+            throw Error(options_.root.string() + ": no clip to write to " + options_.cacheDir.string() + " (" +
+                        std::to_string(scan.takes.size()) + " takes found, " + std::to_string(dataset.skipped.size()) +
+                        " files skipped)" + reasons);
+        }
         const uint64_t print = fingerprint(scan);
-        writeDatasetCache(dataset, print, cacheFile());
         nlohmann::json summary = toJson(out.summary);
         summary["cache_version"] = kDatasetCacheVersion;
         summary["fingerprint"] = print;
         const std::string text = summary.dump(2) + "\n";
-        writeFileAtomically(summaryFile(), text);
+        // A new cache folder appears with both files or not at all; an existing one gets each file replaced atomically.
+        std::optional<StagedFolder> staged;
+        if (!fs::exists(options_.cacheDir)) staged.emplace(options_.cacheDir);
+        const fs::path folder = staged ? staged->path() : options_.cacheDir;
+        writeDatasetCache(dataset, print, folder / cacheFile().filename());
+        writeFileAtomically(folder / summaryFile().filename(), text);
+        if (staged) staged->commit();
     }
     return out;
 }

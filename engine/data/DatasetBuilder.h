@@ -16,7 +16,10 @@
 // broken Bandai cfg label file fails the whole build with a momask::Error.
 //
 // Cache: `cacheDir`/dataset.bin plus `cacheDir`/dataset.json (the DatasetSummary, the fingerprint
-// and the cache version), both written atomically. The fingerprint covers the cache version, the
+// and the cache version), both written atomically, after every take was read; a new `cacheDir` is
+// written in a partial folder beside it and renamed (StagedFolder.h), so a build that fails (a
+// broken cfg, a cancel, no clip at all: a momask::Error naming the root and the first skipped
+// files) leaves no folder behind. The fingerprint covers the cache version, the
 // build options and every input file's path, size and modification time, so a changed, added or
 // removed file, other options or a new cache version cause a rebuild. A corrupt or truncated cache
 // is rebuilt too; LoadedDataset::note says why.

@@ -14,6 +14,7 @@
 #include "engine/timeline/Retarget.h"
 #include "engine/util/AtomicFile.h"
 #include "engine/util/Error.h"
+#include "engine/util/StagedFolder.h"
 
 namespace momask::timeline {
 
@@ -69,9 +70,11 @@ std::string joinLines(const std::vector<std::string>& lines) {
 TakeImportReport importTakes(const TakeImportOptions& options, const character::SkinnedMesh& ourCharacter) {
     if (!fs::is_directory(options.source)) throw Error(options.source.string() + ": not a folder of BVH takes");
     const std::map<std::string, std::string> descriptions = readDescriptions(options.descriptions);
+    const std::vector<fs::path> takes = data::bvhTakesUnder(options.source);
+    StagedFolder staged(options.out, "choose a new --out folder (or delete this one to import again)");
     TakeImportReport report;
-    for (const fs::path& relative : data::bvhTakesUnder(options.source)) {
-        const fs::path in = options.source / relative, out = options.out / relative;
+    for (const fs::path& relative : takes) {
+        const fs::path in = options.source / relative, out = staged.path() / relative;
         try {
             const motion::Motion take = motion::readBvh(in);
             ImportedTake imported;
@@ -105,6 +108,15 @@ TakeImportReport importTakes(const TakeImportOptions& options, const character::
             report.skipped.push_back({relative.generic_string(), e.what()});
         }
     }
+    if (report.takes.empty()) {
+        std::string reasons;
+        for (size_t i = 0; i < report.skipped.size() && i < 5; ++i)
+            reasons += (i ? "; " : " (") + report.skipped[i].path + ": " + report.skipped[i].reason;
+        if (report.skipped.size() > 5) reasons += "; " + std::to_string(report.skipped.size() - 5) + " more";
+        if (!reasons.empty()) reasons += ")";
+        throw Error(options.source.string() + ": no take could be imported" + (takes.empty() ? " (no .bvh file in it)" : reasons));
+    }
+    staged.commit();
     return report;
 }
 

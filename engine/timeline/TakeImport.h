@@ -12,8 +12,10 @@
 //   gets OUT/X.json {"content": defaultContent}, so that the dataset builder segments it and drafts
 //   captions from what its motion does (CaptionDrafter.h), for a person to edit.
 // A take that cannot be read or retargeted is skipped with the reason (the momask::Error message);
-// every file is written atomically. A descriptions file without those columns is a momask::Error
-// naming it and its header line.
+// when no take is left, a momask::Error names SRC and the first reasons. A descriptions file without
+// those columns is a momask::Error naming it and its header line.
+// OUT must not exist (an empty folder is fine): it is written in a partial folder beside it
+// (StagedFolder.h) and renamed at the end, so a failed import leaves neither OUT nor a partial folder.
 #include <filesystem>
 #include <string>
 #include <vector>

@@ -457,14 +457,26 @@ StageReport runStage(Stage stage, const StageRequest& given) {
     StageRequest request = given;
     if (request.overrides.is_null()) request.overrides = json::object();   // no overrides
     const model::ModelDirectory dir(request.model);
+    // A model directory this run creates is removed again when the run fails before its first
+    // checkpoint (bad overrides, missing data or parts): nothing half-made is left to confuse the
+    // rerun. Once a checkpoint exists it stays, for --resume.
+    const bool newModel = !fs::exists(fs::symlink_status(request.model));
     fs::create_directories(request.model);
-    switch (stage) {
-        case Stage::Tokenizer: return tokenizerStage(request, dir);
-        case Stage::Transformer: return transformerStage(request, dir);
-        case Stage::Refiner: return refinerStage(request, dir);
-        case Stage::Evaluator: return evaluatorStage(request, dir);
+    try {
+        switch (stage) {
+            case Stage::Tokenizer: return tokenizerStage(request, dir);
+            case Stage::Transformer: return transformerStage(request, dir);
+            case Stage::Refiner: return refinerStage(request, dir);
+            case Stage::Evaluator: return evaluatorStage(request, dir);
+        }
+        throw Error("unknown training stage");
+    } catch (...) {
+        if (newModel && !hasCheckpoint(request.model / "training" / stageName(stage) / "latest")) {
+            std::error_code ignored;
+            fs::remove_all(request.model, ignored);
+        }
+        throw;
     }
-    throw Error("unknown training stage");
 }
 
 fs::path writeCaptionWords(const StageRequest& request) {

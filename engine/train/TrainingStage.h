@@ -25,7 +25,8 @@
 // directory made for another skeleton is refused.
 //
 // Checkpoints and the log live in MODEL/training/<stage>/ (TrainingLoop.h); they are not part of
-// the shared model. A dataset given as a root of takes is built once and cached in
+// the shared model. A run that creates MODEL and fails before its first checkpoint (a bad --config,
+// missing data) removes MODEL again; once a checkpoint is written MODEL stays, to be resumed. A dataset given as a root of takes is built once and cached in
 // MODEL/training/dataset/.
 #include <atomic>
 #include <cstdint>
@@ -51,7 +52,8 @@ TrainingOptions defaultTrainingOptions(Stage stage);
 
 struct StageRequest {
     std::filesystem::path data;    // a dataset folder (dataset.bin) or a root of takes
-    std::filesystem::path model;   // the model directory (created when needed)
+    std::filesystem::path model;   // the model directory (created when needed; removed again when a
+                                   // run that created it fails before its first checkpoint)
     // Merged onto the defaults (or, on resume, the checkpoint's settings) as a JSON merge patch:
     // {"training": {...}} plus, per stage, "tokenizer" and "text_tokenizer" | "transformer" and
     // "text_encoder" | "refiner" | "evaluator" and "text_tokenizer". Unknown keys and fields are errors naming them.

@@ -265,6 +265,35 @@ TEST(DatasetBuilder, CacheIsReusedAndRebuiltWhenStaleOrCorrupt) {
     EXPECT_EQ(builder.load().origin, DatasetOrigin::Cache);
 }
 
+// Issue 16, item 6: a build that fails leaves no cache folder (nor a partial one) behind, and the
+// corrected rerun into the same folder builds it.
+TEST(DatasetBuilder, AFailedBuildLeavesNoFolderAndTheRerunBuildsIt) {
+    const fs::path scratch = test::scratchDir(), root = scratch / "takes", cache = scratch / "dataset";
+    test::writeText(root / "walk.bvh", "HIERARCHY\nROOT Hips\n{\n");   // malformed: skipped, and nothing else
+    test::writeText(root / "walk.txt", "A person walks.\n");
+    const auto onlyTheTakes = [&] {
+        std::vector<std::string> names;
+        for (const fs::directory_entry& entry : fs::directory_iterator(scratch)) names.push_back(entry.path().filename().string());
+        EXPECT_EQ(names, std::vector<std::string>{"takes"}) << "no cache folder, no partial folder";
+    };
+    const std::string message = test::errorOf([&] { DatasetBuilder(optionsFor(root, cache)).load(); });
+    EXPECT_NE(message.find(root.string() + ": no clip to write to " + cache.string() + " (1 takes found, 1 files skipped): walk.bvh: "),
+              std::string::npos)
+        << message;
+    onlyTheTakes();
+    test::writePlainTake(root, "jump", test::fixtureMotion(45), std::vector<std::string>{"A person jumps."});
+    EXPECT_THROW(DatasetBuilder(optionsFor(root, cache)).build([](int, int) { throw std::runtime_error("cancelled"); }),
+                 std::runtime_error);
+    onlyTheTakes();
+
+    const LoadedDataset built = DatasetBuilder(optionsFor(root, cache)).load();
+    EXPECT_EQ(built.dataset.takes, 1);
+    EXPECT_TRUE(fs::is_regular_file(cache / "dataset.bin"));
+    EXPECT_TRUE(fs::is_regular_file(cache / "dataset.json"));
+    EXPECT_EQ(std::distance(fs::directory_iterator(scratch), fs::directory_iterator()), 2) << "takes/ and dataset/";
+    EXPECT_EQ(DatasetBuilder(optionsFor(root, cache)).load().origin, DatasetOrigin::Cache) << "an existing cache folder is reused";
+}
+
 TEST(DatasetBuilder, BandaiDataset1) {
     MOMASK_REQUIRE_MOCAP(mocap);
     const fs::path root = mocap / "bandai-namco" / "dataset-1";

@@ -11,6 +11,7 @@
 #include "engine/data/PlainLayout.h"
 #include "engine/motion/Bvh.h"
 #include "engine/util/AtomicFile.h"
+#include "engine/util/Error.h"
 
 namespace momask::timeline {
 namespace {
@@ -108,6 +109,38 @@ TEST(TakeImport, ADescriptionsTableWithoutItsColumnsNamesTheFileAndLine) {
     options.source = scratch / "missing";
     EXPECT_NE(test::errorOf([&] { importTakes(options, test::bandaiMannequin()); }).find("not a folder of BVH takes"),
               std::string::npos);
+}
+
+// Issue 16, item 6: OUT appears whole or not at all.
+TEST(TakeImport, AFailedImportLeavesNoFolderAndTheCorrectedRerunWritesIt) {
+    const fs::path scratch = test::scratchDir(), src = scratch / "takes", out = scratch / "imported";
+    writeFileAtomically(src / "broken.bvh", "HIERARCHY\nROOT Hips\n{\n");
+    TakeImportOptions options;
+    options.source = src;
+    options.out = out;
+    const std::string none = test::errorOf([&] { importTakes(options, test::bandaiMannequin()); });
+    EXPECT_NE(none.find(src.string() + ": no take could be imported (broken.bvh: "), std::string::npos) << none;
+    const auto onlyInputs = [&] {
+        std::vector<std::string> names;
+        for (const fs::directory_entry& entry : fs::directory_iterator(scratch)) names.push_back(entry.path().filename().string());
+        EXPECT_EQ(names, std::vector<std::string>{"takes"}) << "no OUT, no partial folder";
+    };
+    onlyInputs();
+    options.descriptions = scratch / "missing.tsv";
+    EXPECT_THROW(importTakes(options, test::bandaiMannequin()), Error);
+    onlyInputs();
+
+    options.descriptions.clear();
+    motion::writeBvh(test::wavingMotion(test::bandaiLikeCharacter(), 90, 30.0f), src / "wave.bvh");
+    const TakeImportReport report = importTakes(options, test::bandaiMannequin());   // the same OUT
+    ASSERT_EQ(report.takes.size(), 1u);
+    EXPECT_EQ(report.skipped.size(), 1u);
+    EXPECT_TRUE(fs::is_regular_file(out / "wave.bvh"));
+    EXPECT_TRUE(fs::is_regular_file(out / "wave.json")) << "labels for a take without captions";
+    EXPECT_EQ(std::distance(fs::directory_iterator(scratch), fs::directory_iterator()), 2) << "takes/ and imported/";
+
+    const std::string again = test::errorOf([&] { importTakes(options, test::bandaiMannequin()); });
+    EXPECT_EQ(again, out.string() + ": already exists; choose a new --out folder (or delete this one to import again)");
 }
 
 }  // namespace

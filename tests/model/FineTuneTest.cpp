@@ -152,7 +152,7 @@ TEST_F(FineTune, AFailedRunLeavesNothingBehindAndTheCorrectedRerunRuns) {
     FineTuneRequest noClips = request(3e-3, 2);
     noClips.data = out.parent_path() / "no-takes";
     fs::create_directories(noClips.data);
-    EXPECT_NE(test::errorOf([&] { fineTune(noClips); }).find("the dataset has no clips"), std::string::npos);
+    EXPECT_NE(test::errorOf([&] { fineTune(noClips); }).find(": no clip to write to "), std::string::npos);
     nothingBehind();
 
     const FineTuneReport report = fineTune(request(3e-3, 2));   // the corrected rerun, same OUT

@@ -111,5 +111,26 @@ TEST_F(StageTrainer, ClearErrorsForMissingPartsAndBadOverrides) {
     EXPECT_NE(errorOf(Stage::Refiner, missing).find("neither a dataset folder"), std::string::npos);
 }
 
+// Issue 16, item 6: a run that fails before it trained anything leaves no new model directory; the
+// corrected rerun trains into it, and a directory that existed before a failure stays.
+TEST_F(StageTrainer, AFailedStartLeavesNoNewModelDirectory) {
+    EXPECT_NE(errorOf(Stage::Tokenizer, request({{"bogus", json::object()}})).find("unknown section 'bogus'"), std::string::npos);
+    EXPECT_FALSE(std::filesystem::exists(modelDir));
+    EXPECT_NE(errorOf(Stage::Tokenizer, request({{"training", {{"steps", -1}}}})).find("--config training"), std::string::npos);
+    EXPECT_FALSE(std::filesystem::exists(modelDir));
+    StageRequest missing = request(kTokenizer);
+    missing.data = dataDir / "nothing";
+    EXPECT_NE(errorOf(Stage::Tokenizer, missing).find("neither a dataset folder"), std::string::npos);
+    EXPECT_FALSE(std::filesystem::exists(modelDir));
+    EXPECT_EQ(std::distance(std::filesystem::directory_iterator(modelDir.parent_path()), std::filesystem::directory_iterator()), 1)
+        << "only data/";
+
+    EXPECT_EQ(runStage(Stage::Tokenizer, request(kTokenizer)).result.step, 2);   // the corrected rerun
+    EXPECT_TRUE(std::filesystem::is_regular_file(modelDir / "tokenizer.safetensors"));
+    // The model exists now: a failing stage leaves it as it was.
+    EXPECT_NE(errorOf(Stage::Refiner, request({{"bogus", json::object()}})).find("unknown section"), std::string::npos);
+    EXPECT_TRUE(std::filesystem::is_regular_file(modelDir / "tokenizer.safetensors"));
+}
+
 }  // namespace
 }  // namespace momask::train
