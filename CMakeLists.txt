@@ -17,6 +17,9 @@ endif()
 
 option(MOMASK_BUILD_APP "Build the desktop app (GLFW, ImGui, OpenGL)" ON)
 option(MOMASK_BUILD_TESTS "Build the GoogleTest suites" ON)
+# The libFuzzer harnesses of tests/fuzz over the torch-free readers, with ASan + UBSan, instead of
+# the product (clang only; scripts/fuzz.sh configures build-fuzz/ with it and runs them).
+option(MOMASK_FUZZ "Build only momask_engine and the fuzz harnesses (clang, libFuzzer, ASan, UBSan)" OFF)
 
 # Warnings for our own code only (third-party headers come in as SYSTEM).
 add_library(momask_warnings INTERFACE)
@@ -24,6 +27,17 @@ target_compile_options(momask_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshad
 
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+if(MOMASK_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MOMASK_FUZZ needs clang (CXX=clang++-14): libFuzzer is clang's")
+  endif()
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(engine)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 find_package(Torch REQUIRED)   # imported targets are directory-scoped: found here for every room
 
 add_subdirectory(engine)

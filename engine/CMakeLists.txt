@@ -37,13 +37,13 @@ file(GLOB MOMASK_MODEL_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/train/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/generate/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/benchmark/*.cpp)
-if(MOMASK_MODEL_SOURCES)
+if(MOMASK_MODEL_SOURCES AND NOT MOMASK_FUZZ)
   add_library(momask_model STATIC ${MOMASK_MODEL_SOURCES})
   target_link_libraries(momask_model PUBLIC momask_engine torch ${CMAKE_DL_LIBS} PRIVATE momask_warnings)
   target_precompile_headers(momask_model PRIVATE <torch/torch.h>)
   # The sentencepiece module (see BUILD-NOTES): executables that dlopen it need -z nocopyreloc.
   target_link_options(momask_model INTERFACE -Wl,-z,nocopyreloc)
 endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/model/spm/CMakeLists.txt)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/model/spm/CMakeLists.txt AND NOT MOMASK_FUZZ)
   add_subdirectory(model/spm)
 endif()

@@ -119,7 +119,7 @@ BodyRoleMap rolesFromNames(const std::vector<std::string>& names) {
 
 class Structure {
 public:
-    Structure(const std::vector<int>& parents, const std::vector<glm::vec3>& positions) : parents_(parents), p_(positions) {
+    Structure(const std::vector<int>& parents, const std::vector<glm::vec3>& positions) : p_(positions) {
         const int n = static_cast<int>(parents.size());
         children_.resize(n);
         for (int j = 0; j < n; ++j)
@@ -204,7 +204,6 @@ private:
         for (size_t i = 0; i < chainJoints.size() && i < roles.size(); ++i) m[idx(roles[i])] = chainJoints[i];
     }
 
-    const std::vector<int>& parents_;
     const std::vector<glm::vec3>& p_;
     std::vector<std::vector<int>> children_;
     std::vector<int> size_;

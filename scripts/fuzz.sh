@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# Fuzzes every reader: builds tests/fuzz with clang-14, libFuzzer, ASan and UBSan in build-fuzz/,
+# gives each harness a seed corpus from files the project and its tests already have, and runs each
+# for SECONDS (default 60) on 1 core. Findings (crashes, leaks, timeouts, inputs over 1.5 GB RSS)
+# land in build-fuzz/findings/NAME/ and make the script exit non-zero; a summary line per harness
+# (executions, coverage) is printed and kept in build-fuzz/fuzz-NAME.summary.
+#   scripts/fuzz.sh [SECONDS] [NAME ...]     e.g. scripts/fuzz.sh 600, scripts/fuzz.sh 30 bvh gltf
+# Seeds from the test run's scratch folder and ../shared's data are used when present (run the
+# tests first for the .momask and dataset.bin seeds).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+seconds=${1:-60}
+shift || true
+out="$root/build-fuzz"
+export CCACHE_BASEDIR="$root" CCACHE_NOHASHDIR=1
+CC=clang-14 CXX=clang++-14 cmake -S "$root" -B "$out" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMOMASK_FUZZ=ON \
+    -DMOMASK_BUILD_APP=OFF -DMOMASK_BUILD_TESTS=OFF >/dev/null
+cmake --build "$out" -j2
+
+seeds() {   # seeds NAME FILE... : copies the files that exist into the corpus of NAME
+    local dir="$out/corpus/$1"
+    shift
+    mkdir -p "$dir"
+    for f in "$@"; do [ -f "$f" ] && cp -f "$f" "$dir/" || true; done
+}
+tmp="$root/build/test-tmp"
+mkdir -p "$out/corpus/bvh"
+cat >"$out/corpus/bvh/two-joints.bvh" <<'BVH'
+HIERARCHY
+ROOT Hips
+{
+  OFFSET 0 90 0
+  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
+  JOINT Spine
+  {
+    OFFSET 0 10 0
+    CHANNELS 3 Zrotation Xrotation Yrotation
+    End Site
+    {
+      OFFSET 0 10 0
+    }
+  }
+}
+MOTION
+Frames: 2
+Frame Time: 0.0333333
+0 90 0 0 0 0 0 0 0
+1 90 2 5 0 0 10 0 0
+BVH
+seeds gltf "$root/build/mocap/gltf-samples/RiggedSimple.glb" "$root/build/mocap/gltf-samples/RiggedFigure.glb"
+seeds project "$tmp/ProjectFile.SaveLoadRoundTripIsExact/empty.momask" "$tmp/ProjectFile.SaveLoadRoundTripIsExact/show.momask"
+seeds datasetcache $(find "$tmp" -name dataset.bin -size -200k 2>/dev/null | head -2)
+seeds promptchecks "$root/assets/prompts/held-out-2026-12-17.json"
+seeds safetensors "$root/assets/models/default/stats.safetensors"
+
+names=("$@")
+[ ${#names[@]} -gt 0 ] || names=(bvh gltf project datasetcache promptchecks safetensors)
+status=0
+for name in "${names[@]}"; do
+    findings="$out/findings/$name"
+    mkdir -p "$findings" "$out/corpus/$name"
+    log="$out/fuzz-$name.log"
+    if "$out/tests/fuzz/fuzz_$name" "$out/corpus/$name" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=1536 \
+        -max_len=262144 -artifact_prefix="$findings/" -print_final_stats=1 >"$log" 2>&1; then
+        verdict="no finding"
+    else
+        verdict="FINDING (see $log, inputs in $findings)"
+        status=1
+    fi
+    runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')
+    cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*' || echo '?')
+    echo "$name: $seconds s, $runs executions, coverage $cov edges, $verdict" | tee "$out/fuzz-$name.summary"
+done
+exit $status
