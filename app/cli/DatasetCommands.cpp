@@ -116,7 +116,7 @@ void addDatasetCommands(CLI::App& app) {
     importCmd->add_option("SRC", importSource, "folder of BVH takes (with optional X.txt captions, X.json labels)")
         ->required()
         ->check(CLI::ExistingDirectory);
-    importCmd->add_option("--out", importOut, "the plain-layout folder to write (X.bvh + X.txt or X.json)")->required();
+    importCmd->add_option("--out", importOut, "the plain-layout folder to write (X.bvh + X.txt or X.json); a new one: it appears when the import is done")->required();
     importCmd->add_option("--descriptions", importDescriptions, "tab-separated captions with 'clip' and 'description' columns")
         ->check(CLI::ExistingFile);
     importCmd->add_option("--content", import.defaultContent, "label of takes without captions (their captions get drafted)");

@@ -127,7 +127,7 @@ void addFineTuneCommand(CLI::App& app) {
     cmd->add_option("--base", base, "the model directory to start from")->required()->check(CLI::ExistingDirectory);
     cmd->add_option("--data", data, "your takes on the model skeleton (`momask dataset import`), or a dataset folder")
         ->required()->check(CLI::ExistingDirectory);
-    cmd->add_option("--out", out, "the new model directory")->required();
+    cmd->add_option("--out", out, "the new model directory (it appears when the fine-tune is done; with --resume, a stopped one)")->required();
     cmd->add_option("--replay", replay, "the base model's data (default: the folder its config.json records, when present)");
     cmd->add_option("--evaluator", evaluator, "also score generated motions for the held-out takes (e.g. assets/models/evaluator)")
         ->check(CLI::ExistingDirectory);
