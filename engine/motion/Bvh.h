@@ -2,10 +2,10 @@
 // BVH reading and writing.
 //
 // Reader: any per-joint channel order; 6 channels (3 positions + 3 rotations, interleaved in any
-// order) or 3 rotation channels per joint; End Sites; CRLF/LF; any whitespace. Values are in the
-// file's units (cm for the Bandai Namco data) and degrees. Each joint's rotation channel order
-// becomes its Joint::rotationOrder (channels "Zrotation Xrotation Yrotation" -> "ZXY", meaning
-// R = Rz * Rx * Ry), so writing reproduces it.
+// order) or 3 rotation channels per joint; End Sites; LF, CRLF or lone-CR line ends; a UTF-8 byte
+// order mark; any whitespace. Values are in the file's units (cm for the Bandai Namco data) and
+// degrees. Each joint's rotation channel order becomes its Joint::rotationOrder (channels
+// "Zrotation Xrotation Yrotation" -> "ZXY", meaning R = Rz * Rx * Ry), so writing reproduces it.
 //   Positions: the root's position channels replace its OFFSET and give rootPosition (a root with
 //   3 channels stays at its OFFSET). Position channels of a non-root joint must be constant (within
 //   1e-3) and replace its OFFSET (as in the Bandai Namco data, where they equal the OFFSET).
