@@ -1,5 +1,6 @@
 #include "engine/model/ModelDirectory.h"
 
+#include "engine/timeline/MotionJson.h"
 #include "engine/util/AtomicFile.h"
 #include "engine/util/Error.h"
 
@@ -103,14 +104,8 @@ motion::Skeleton skeletonFromJson(const nlohmann::json& json, const std::string&
         try {
             motion::Joint j;
             j.name = o.at("name").get<std::string>();
-            // Checked as the JSON number before narrowing: 4294967296 must not become joint 0.
-            const nlohmann::json& parent = o.at("parent");
-            const bool earlier = parent.is_number_unsigned() ? parent.get<uint64_t>() < i
-                                 : parent.is_number_integer() && parent.get<int64_t>() >= -1 &&
-                                       parent.get<int64_t>() < static_cast<int64_t>(i);
-            if (!earlier) throw Error(at + ".parent: expected -1 or the index of an earlier joint (0.." + std::to_string(i) +
-                                      " exclusive), got " + parent.dump());
-            j.parent = parent.get<int>();
+            // -1 or an earlier joint, checked as the JSON number: 4294967296 must not become joint 0.
+            j.parent = static_cast<int>(timeline::integerAt(o.at("parent"), at + ".parent", -1, static_cast<long long>(i) - 1));
             j.offset = vec3From(o.at("offset"), at + ".offset");
             j.rotationOrder = o.value("rotation_order", std::string("ZXY"));
             if (o.contains("end_site")) j.endSite = vec3From(o["end_site"], at + ".end_site");
