@@ -1,7 +1,10 @@
 #include "engine/util/StagedFolder.h"
 
+#include <cerrno>
+#include <string>
 #include <system_error>
 
+#include <signal.h>
 #include <unistd.h>
 
 #include "engine/util/Error.h"
@@ -26,12 +29,32 @@ bool blocks(const fs::path& final) {
     return !(fs::is_directory(status) && fs::is_empty(final, ec) && !ec);
 }
 
+// ".NAME.partial-" for `final` named NAME: the prefix of every partial folder of it.
+std::string partialPrefix(const fs::path& final) { return "." + final.filename().string() + ".partial-"; }
+
+// Removes the partial folders of `final` whose process id names no running process (killed runs).
+void sweepAbandoned(const fs::path& final) {
+    const fs::path parent = final.has_parent_path() ? final.parent_path() : fs::path(".");
+    const std::string prefix = partialPrefix(final);
+    std::error_code ec;
+    for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        if (name.rfind(prefix, 0) != 0) continue;
+        const std::string id = name.substr(prefix.size());
+        if (id.empty() || id.size() > 9 || id.find_first_not_of("0123456789") != std::string::npos) continue;
+        const pid_t pid = static_cast<pid_t>(std::stol(id));
+        if (pid == ::getpid() || pid <= 0 || ::kill(pid, 0) == 0 || errno != ESRCH) continue;
+        std::error_code ignored;
+        fs::remove_all(it->path(), ignored);
+    }
+}
+
 }  // namespace
 
 fs::path stagedFolderPath(const fs::path& final) {
     const fs::path f = normalised(final);
     const fs::path parent = f.has_parent_path() ? f.parent_path() : fs::path(".");
-    return parent / ("." + f.filename().string() + ".partial-" + std::to_string(::getpid()));
+    return parent / (partialPrefix(f) + std::to_string(::getpid()));
 }
 
 StagedFolder::StagedFolder(fs::path final, const std::string& advice)
@@ -41,6 +64,7 @@ StagedFolder::StagedFolder(fs::path final, const std::string& advice)
     if (blocks(final_)) throw Error(final_.string() + ": already exists; " + advice_);
     try {
         fs::create_directories(partial_.parent_path());
+        sweepAbandoned(final_);
         fs::remove_all(partial_);
         fs::create_directory(partial_);
     } catch (const fs::filesystem_error& e) {

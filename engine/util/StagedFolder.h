@@ -8,7 +8,9 @@
 //   write into staged.path() ...         // OUT_PARENT/.OUT_NAME.partial-<pid>
 //   staged.commit();                     // renamed to `out` (one rename on the same file system)
 // Without commit() the destructor removes the partial folder (an exception, an early return). A
-// process killed outright leaves its .partial-<pid> folder; it never blocks a later run.
+// process killed outright leaves its .partial-<pid> folder; it never blocks a later run, and the
+// next StagedFolder for the same `final` removes it once no process with that id is running (a
+// folder whose id belongs to a live process, possibly another job writing it, is left alone).
 #include <filesystem>
 #include <string>
 
@@ -17,7 +19,8 @@ namespace momask {
 class StagedFolder {
 public:
     // momask::Error "FINAL: already exists; <advice>" when `final` exists and is not an empty folder;
-    // creates the parent folders and the partial folder (replacing a stale one of this process id).
+    // creates the parent folders and the partial folder (replacing a stale one of this process id),
+    // and removes the partial folders for `final` left by processes that no longer run.
     explicit StagedFolder(std::filesystem::path final, const std::string& advice = "choose a new folder");
     ~StagedFolder();
     StagedFolder(const StagedFolder&) = delete;

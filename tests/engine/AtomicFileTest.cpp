@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include "TestData.h"
 #include "engine/util/AtomicFile.h"
 #include "engine/util/Error.h"
@@ -88,4 +91,25 @@ TEST(StagedFolder, AnExistingTargetIsRefusedWithItsNameAnEmptyFolderIsNot) {
     writeFileAtomically(staged.path() / "x.txt", "x");
     staged.commit();
     EXPECT_EQ(readFileBytes(empty / "x.txt"), "x");
+}
+
+// A run killed outright leaves its partial folder; the next run for the same folder removes it once
+// that process is gone, and leaves those of live processes and of other folders alone.
+TEST(StagedFolder, ThePartialFolderOfAKilledRunIsRemovedByTheNextRun) {
+    const std::filesystem::path dir = test::scratchDir(), out = dir / "model";
+    const pid_t child = ::fork();
+    if (child == 0) ::_exit(0);
+    ASSERT_GT(child, 0);
+    ASSERT_EQ(::waitpid(child, nullptr, 0), child);   // reaped: no process has this id now
+    const std::filesystem::path dead = dir / (".model.partial-" + std::to_string(child));
+    const std::filesystem::path live = dir / (".model.partial-" + std::to_string(::getppid()));
+    const std::filesystem::path other = dir / (".other.partial-" + std::to_string(child));
+    for (const auto& p : {dead, live, other}) writeFileAtomically(p / "half.bin", "half");
+
+    StagedFolder staged(out);
+    EXPECT_FALSE(std::filesystem::exists(dead));
+    EXPECT_TRUE(std::filesystem::exists(live / "half.bin"));
+    EXPECT_TRUE(std::filesystem::exists(other / "half.bin"));
+    staged.commit();
+    EXPECT_TRUE(std::filesystem::is_directory(out));
 }
