@@ -44,6 +44,7 @@ function(momask_test_suite room)
 endfunction()
 
 momask_test_suite(engine momask_engine)
+add_subdirectory(fuzz)   # replay_<name>: the fuzz harnesses over their saved regression inputs
 if(TARGET momask_model)
   momask_test_suite(model momask_model)
 endif()

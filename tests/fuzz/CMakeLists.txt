@@ -10,3 +10,9 @@ foreach(source ${harnesses})
   target_link_libraries(fuzz_${name} PRIVATE momask_engine momask_warnings)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
 endforeach()
+
+# The fuzz build has no ui library: the settings reader is compiled into its harness (it needs only
+# momask_engine's AtomicFile and nlohmann json; its header only plain ui/ headers).
+if(TARGET fuzz_settings)
+  target_sources(fuzz_settings PRIVATE ${PROJECT_SOURCE_DIR}/ui/StudioSettings.cpp)
+endif()
