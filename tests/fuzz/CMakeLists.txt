@@ -1,18 +1,27 @@
-# One libFuzzer executable per reader (fuzz_<name>), each from tests/fuzz/Fuzz<Name>.cpp; built only
-# with MOMASK_FUZZ (see the top-level CMakeLists.txt) and run by scripts/fuzz.sh.
+# One harness per reader, tests/fuzz/Fuzz<Name>.cpp, built two ways:
+# - with MOMASK_FUZZ (see the top-level CMakeLists.txt): fuzz_<name>, a libFuzzer executable with
+#   ASan and UBSan, run by scripts/fuzz.sh;
+# - in the normal build: replay_<name> (ReplayMain.cpp), which ctest runs over the saved inputs in
+#   regressions/<name>/ (the test fuzz_replay_<name>).
 file(GLOB harnesses CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/Fuzz*.cpp)
 foreach(source ${harnesses})
   get_filename_component(stem ${source} NAME_WE)
   string(REGEX REPLACE "^Fuzz" "" name ${stem})
   string(TOLOWER ${name} name)
-  add_executable(fuzz_${name} ${source})
-  target_include_directories(fuzz_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(fuzz_${name} PRIVATE momask_engine momask_warnings)
-  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  if(MOMASK_FUZZ)
+    set(target fuzz_${name})
+    add_executable(${target} ${source})
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  else()
+    set(target replay_${name})
+    add_executable(${target} ${source} ${CMAKE_CURRENT_SOURCE_DIR}/ReplayMain.cpp)
+    add_test(NAME fuzz_replay_${name} COMMAND ${target} ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
+  endif()
+  # The fuzz build has no ui library: the settings reader is compiled into its harness (it needs
+  # only momask_engine's AtomicFile and nlohmann json; its header only plain ui/ headers).
+  if(name STREQUAL "settings")
+    target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/ui/StudioSettings.cpp)
+  endif()
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${target} PRIVATE momask_engine momask_warnings)
 endforeach()
-
-# The fuzz build has no ui library: the settings reader is compiled into its harness (it needs only
-# momask_engine's AtomicFile and nlohmann json; its header only plain ui/ headers).
-if(TARGET fuzz_settings)
-  target_sources(fuzz_settings PRIVATE ${PROJECT_SOURCE_DIR}/ui/StudioSettings.cpp)
-endif()
