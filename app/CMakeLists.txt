@@ -7,6 +7,7 @@ target_include_directories(momask SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
 target_link_libraries(momask PRIVATE momask_engine momask_warnings)
 if(TARGET momask_model)
   target_link_libraries(momask PRIVATE momask_model)
+  target_precompile_headers(momask REUSE_FROM momask_model)   # 7 commands include libtorch: parsed once
 endif()
 
 if(MOMASK_BUILD_APP)

@@ -47,6 +47,11 @@ momask_test_suite(engine momask_engine)
 add_subdirectory(fuzz)   # replay_<name>: the fuzz harnesses over their saved regression inputs
 if(TARGET momask_model)
   momask_test_suite(model momask_model)
+  # Nearly every model test includes libtorch. They share momask_model's precompiled <torch/torch.h>
+  # instead of each parsing it again, and are compiled 8 files to a unit, so that libtorch's inline
+  # code is instantiated and optimised once per unit instead of once per file.
+  target_precompile_headers(model_tests REUSE_FROM momask_model)
+  set_target_properties(model_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 endif()
 
 # The executables, driven as a user would: the CLI's exit codes and messages, the app under Xvfb.

@@ -9,7 +9,7 @@
 namespace momask::model {
 namespace {
 
-RootRefinerConfig tinyConfig() {
+RootRefinerConfig tinyRefinerConfig() {
     RootRefinerConfig c;
     c.featureDim = 32;   // 2 joints
     c.width = 16;
@@ -19,7 +19,7 @@ RootRefinerConfig tinyConfig() {
 }
 
 TEST(RootRefiner, InputDropsRootVelocityAndContacts) {
-    RootRefiner refiner(tinyConfig());
+    RootRefiner refiner(tinyRefinerConfig());
     EXPECT_EQ(refiner->config().inputDim(), 26);
     const torch::Tensor features = torch::arange(32, torch::kFloat32).view({1, 1, 32}).expand({2, 5, 32});
     const torch::Tensor input = refiner->inputOf(features);
@@ -31,7 +31,7 @@ TEST(RootRefiner, InputDropsRootVelocityAndContacts) {
 
 TEST(RootRefiner, RefineReplacesOnlyTheRootVelocity) {
     torch::manual_seed(2);
-    RootRefiner refiner(tinyConfig());
+    RootRefiner refiner(tinyRefinerConfig());
     refiner->eval();
     const torch::Tensor features = torch::randn({3, 20, 32});
     const torch::Tensor refined = refiner->refine(features);
@@ -52,18 +52,18 @@ TEST(RootRefiner, RefineReplacesOnlyTheRootVelocity) {
 
 TEST(RootRefiner, SavesAndLoads) {
     torch::manual_seed(3);
-    RootRefiner saved(tinyConfig());
+    RootRefiner saved(tinyRefinerConfig());
     const auto file = test::scratchDir() / "refiner.safetensors";
     saved->save(file);
     EXPECT_EQ(RootRefinerConfig::fromJson(nlohmann::json::parse(readSafeTensors(file).metadata.at("config"))).toJson(),
-              tinyConfig().toJson());
-    RootRefiner loaded(tinyConfig());
+              tinyRefinerConfig().toJson());
+    RootRefiner loaded(tinyRefinerConfig());
     loaded->load(file);
     saved->eval();
     loaded->eval();
     const torch::Tensor x = torch::randn({1, 12, 32});
     EXPECT_TRUE(torch::equal(saved->forward(x), loaded->forward(x)));
-    RootRefinerConfig wider = tinyConfig();
+    RootRefinerConfig wider = tinyRefinerConfig();
     wider.width = 24;
     RootRefiner other(wider);
     try {
@@ -75,7 +75,7 @@ TEST(RootRefiner, SavesAndLoads) {
 }
 
 TEST(RootRefinerConfig, StrictJson) {
-    const RootRefinerConfig c = tinyConfig();
+    const RootRefinerConfig c = tinyRefinerConfig();
     EXPECT_EQ(RootRefinerConfig::fromJson(c.toJson()).toJson(), c.toJson());
     nlohmann::json j = c.toJson();
     j["feature_dim"] = 33;

@@ -9,7 +9,7 @@
 namespace momask::model {
 namespace {
 
-T5Config tinyConfig() {
+T5Config tinyT5Config() {
     T5Config config = T5Config::small(50);
     config.dModel = 32;
     config.dKv = 8;
@@ -20,7 +20,7 @@ T5Config tinyConfig() {
 }
 
 TEST(T5Encoder, ParameterNamesAreHfNamesWithoutTheEncoderPrefix) {
-    const T5Encoder encoder(tinyConfig());
+    const T5Encoder encoder(tinyT5Config());
     std::set<std::string> names;
     for (const auto& item : encoder->named_parameters()) names.insert(item.key());
     std::set<std::string> expected = {"embed_tokens.weight", "final_layer_norm.weight",
@@ -48,7 +48,7 @@ TEST(T5Encoder, RelativePositionBucketsMatchHuggingFace) {
 }
 
 TEST(T5Encoder, PaddingDoesNotChangeTheRealTokens) {
-    T5Encoder encoder(tinyConfig());
+    T5Encoder encoder(tinyT5Config());
     encoder->eval();
     torch::NoGradGuard noGrad;
     const torch::Tensor ids = torch::tensor({{5, 9, 13, 1}}, torch::kInt64);
@@ -67,7 +67,7 @@ TEST(T5Encoder, PaddingDoesNotChangeTheRealTokens) {
 }
 
 TEST(T5Encoder, PositionBiasIsRelativeAndShared) {
-    T5Encoder encoder(tinyConfig());
+    T5Encoder encoder(tinyT5Config());
     T5Attention attention = encoder->block->ptr<T5BlockImpl>(0)->attention->SelfAttention;
     const torch::Tensor bias = attention->positionBias(6);
     ASSERT_EQ(bias.sizes(), (std::vector<int64_t>{1, 2, 6, 6}));
@@ -83,7 +83,7 @@ TEST(T5Encoder, PositionBiasIsRelativeAndShared) {
 }
 
 TEST(T5Encoder, DropoutOnlyWhileTraining) {
-    T5Encoder encoder(tinyConfig());
+    T5Encoder encoder(tinyT5Config());
     const torch::Tensor ids = torch::tensor({{5, 9, 13, 1}}, torch::kInt64);
     const torch::Tensor mask = torch::ones({1, 4}, torch::kBool);
     torch::NoGradGuard noGrad;
@@ -95,7 +95,7 @@ TEST(T5Encoder, DropoutOnlyWhileTraining) {
 
 TEST(T5Encoder, LearnsToSeparateTwoSentences) {
     torch::manual_seed(3);
-    T5Config config = tinyConfig();
+    T5Config config = tinyT5Config();
     config.dropoutRate = 0.0;
     T5Encoder encoder(config);
     torch::nn::Linear head(32, 1);
