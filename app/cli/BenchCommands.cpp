@@ -20,6 +20,8 @@
 #include "engine/generate/GenerationFlops.h"
 #include "engine/generate/Generator.h"
 #include "engine/generate/RandomModel.h"
+#include "engine/model/JsonFields.h"
+#include "engine/model/TextTokenizer.h"
 #include "engine/motion/Bvh.h"
 #include "engine/util/BlasCheck.h"
 #include "engine/util/Error.h"
@@ -88,9 +90,9 @@ void benchBvh(const std::vector<std::string>& files, int repeats) {
 }
 
 struct GenerateBenchArgs {
-    std::string model, skeleton;
+    std::string model, skeleton, config;
     bool random = false;
-    int threads = 2, steps = 16, batch = 8, repeats = 3;
+    int threads = 2, steps = 16, batch = 8, repeats = 3, textTokens = 0;
     double guidance = 4.0, seconds = 10.0;
 };
 
@@ -138,6 +140,20 @@ const std::vector<std::string> kBenchPrompts = {
     "a dancer sways from side to side with the arms open.",
 };
 
+// Prompt i of a run: kBenchPrompts[i], or with `tokens` > 0 the words of kBenchPrompts from the
+// i-th one on, as many as make at least `tokens` caption tokens (a long caption of a given length).
+std::string benchPrompt(const model::TextTokenizer& tokenizer, size_t i, int tokens) {
+    if (tokens <= 0) return kBenchPrompts[i % kBenchPrompts.size()];
+    std::string prompt;
+    for (size_t p = i;; ++p) {
+        std::istringstream words(kBenchPrompts[p % kBenchPrompts.size()]);
+        for (std::string word; words >> word;) {
+            prompt += (prompt.empty() ? "" : " ") + word;
+            if (tokenizer.encode({prompt}).ids.size(1) >= tokens) return prompt;
+        }
+    }
+}
+
 struct Measured {
     generate::GenerationTimings timings;   // the fastest of the repeats
     generate::GenerationFlops flops;
@@ -146,7 +162,8 @@ struct Measured {
 
 Measured measure(generate::Generator& generator, model::MotionModel& loaded, const GenerateBenchArgs& a, int prompts) {
     generate::GenerationRequest request;
-    for (int i = 0; i < prompts; ++i) request.prompts.push_back(kBenchPrompts[static_cast<size_t>(i) % kBenchPrompts.size()]);
+    for (int i = 0; i < prompts; ++i)
+        request.prompts.push_back(benchPrompt(loaded.textEncoder()->tokenizer(), static_cast<size_t>(i), a.textTokens));
     request.seconds = a.seconds;
     request.options.decoding.steps = a.steps;
     request.options.decoding.guidanceScale = a.guidance;
@@ -184,14 +201,17 @@ void benchGenerate(const GenerateBenchArgs& a) {
     torch::set_num_threads(a.threads);
     std::unique_ptr<ScratchDirectory> scratch;
     std::filesystem::path dir = a.model;
-    if (a.random) {
+    if (a.random || !a.config.empty()) {
         const std::filesystem::path fromModel = a.skeleton.empty() ? model::defaultModelDirectory(model::executableDirectory())
                                                                    : std::filesystem::path();
         const motion::Skeleton skeleton =
             a.skeleton.empty() ? model::ModelDirectory(fromModel).skeleton() : motion::readBvh(a.skeleton).skeleton();
         scratch = std::make_unique<ScratchDirectory>();
         dir = scratch->path();
-        generate::writeRandomModel(dir, skeleton, data::kDatasetFps, generate::RandomModelParts::defaults(skeleton.jointCount()));
+        const generate::RandomModelParts parts =
+            a.config.empty() ? generate::RandomModelParts::defaults(skeleton.jointCount())
+                             : generate::RandomModelParts::fromJson(model::readJsonFile(a.config), a.config, skeleton.jointCount());
+        generate::writeRandomModel(dir, skeleton, data::kDatasetFps, parts);
     } else if (dir.empty()) {
         dir = model::defaultModelDirectory(model::executableDirectory());
     }
@@ -209,7 +229,9 @@ void benchGenerate(const GenerateBenchArgs& a) {
 
     const int frames = generator.framesFor(a.seconds);
     std::printf("model %s%s: %.1f M transformer, %.1f M tokenizer, %.1f M text encoder parameters%s\n", dir.c_str(),
-                a.random ? " (random weights, default sizes)" : "",
+                !a.config.empty() ? (" (random weights, sizes of " + a.config + ")").c_str()
+                : a.random        ? " (random weights, default sizes)"
+                                  : "",
                 static_cast<double>(model::parameterCount(*loaded->transformer())) / 1e6,
                 static_cast<double>(model::parameterCount(*loaded->tokenizer())) / 1e6,
                 static_cast<double>(model::parameterCount(*loaded->textEncoder())) / 1e6,
@@ -260,6 +282,11 @@ void addBenchCommands(CLI::App& app) {
         ->excludes(modelOption);
     gen->add_option("--skeleton", g.skeleton, "--random: the character, from a BVH (default: the default model's)")
         ->check(CLI::ExistingFile);
+    gen->add_option("--config", g.config, "a randomly initialised model of these sizes (JSON: tokenizer, transformer, text_encoder, refiner)")
+        ->check(CLI::ExistingFile)
+        ->excludes(modelOption);
+    gen->add_option("--text-tokens", g.textTokens, "captions of at least this many tokens (default: the short built-in prompts)")
+        ->check(CLI::Range(1, 400));
     gen->add_option("--seconds", g.seconds, "clip duration")->check(CLI::PositiveNumber);
     gen->add_option("--steps", g.steps, "decoding steps")->check(CLI::Range(1, 1000));
     gen->add_option("--cfg", g.guidance, "guidance scale");

@@ -13,6 +13,7 @@
 #include "engine/model/TextEncoder.h"
 #include "engine/model/TextTokenizer.h"
 #include "engine/util/AtomicFile.h"
+#include "engine/util/Error.h"
 
 namespace momask::generate {
 
@@ -40,6 +41,30 @@ RandomModelParts RandomModelParts::defaults(int joints) {
     parts.tokenizer = model::TokenizerConfig::cpuDefault(joints);
     parts.textEncoder = model::T5Config::small(parts.textVocabulary);
     parts.refiner = model::RootRefinerConfig{};
+    return parts;
+}
+
+RandomModelParts RandomModelParts::fromJson(const nlohmann::json& json, const std::string& where, int joints) {
+    if (!json.is_object()) throw Error(where + ": expected an object with the sections tokenizer, transformer, text_encoder, refiner");
+    RandomModelParts parts = defaults(joints);
+    for (const auto& [key, value] : json.items()) {
+        const std::string at = where + ": " + key;
+        if (key == "tokenizer") {
+            parts.tokenizer = model::TokenizerConfig::fromJson(value, at);
+        } else if (key == "transformer") {
+            parts.transformer = model::transformerConfigFromJson(value, at);
+        } else if (key == "text_encoder") {
+            parts.textEncoder = model::T5Config::fromJson(value, at);
+        } else if (key == "refiner") {
+            parts.refiner = value.is_null() ? std::nullopt : std::optional(model::RootRefinerConfig::fromJson(value, at));
+        } else if (key == "text_vocabulary") {
+            if (!value.is_number_integer() || value.get<int64_t>() < 20 || value.get<int64_t>() > 32000)
+                throw Error(at + ": expected an integer number of sentencepiece pieces in 20..32000");
+            parts.textVocabulary = value.get<int>();
+        } else if (key.rfind("//", 0) != 0) {   // "// ...": a comment
+            throw Error(at + ": unknown section (expected tokenizer, transformer, text_encoder, refiner, text_vocabulary)");
+        }
+    }
     return parts;
 }
 

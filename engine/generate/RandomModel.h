@@ -10,6 +10,9 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "engine/model/RootRefinerConfig.h"
 #include "engine/model/T5Config.h"
@@ -28,6 +31,12 @@ struct RandomModelParts {
 
     // The default sizes of `momask train` for a skeleton of `joints` joints (refiner included).
     static RandomModelParts defaults(int joints);
+    // defaults(joints) with each section the object has replaced whole: "tokenizer", "transformer",
+    // "text_encoder" (a T5Config), "refiner" (null: no refiner), "text_vocabulary". A section holds
+    // every field of its config, as a model directory's config.json does; the sizes the parts share
+    // are then set from each other by writeRandomModel, whatever the section says (see above).
+    // momask::Error "WHERE: ..." naming the section and field; unknown sections are refused.
+    static RandomModelParts fromJson(const nlohmann::json& json, const std::string& where, int joints);
 };
 
 // Writes every file of a model directory into `dir` (created; existing parts are overwritten).
