@@ -8,20 +8,9 @@
 
 #include "engine/rewrite/PromptRewriter.h"
 #include "engine/generate/GenerationRequest.h"
+#include "ui/PromptSettings.h"
 
 namespace momask::ui {
-
-struct PromptSettings {
-    std::string prompt = "a person walks forward, stops, and waves with the right hand";
-    float seconds = 4.0f;      // duration of every variant
-    int seed = 1;              // random seed of the decoding (all variants come from one batch)
-    int steps = 16;            // decoding steps L
-    float guidance = 4.0f;     // classifier-free guidance scale s (1 = off)
-    int variants = 1;          // motions decoded together for the same prompt
-
-    // The request the Generate button sends (validated by the generator, not here).
-    generate::GenerationRequest request() const;
-};
 
 class PromptPanel {
 public:

@@ -1,18 +1,53 @@
 #include "ui/StudioSettings.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
+#include <limits>
+#include <system_error>
+#include <type_traits>
 
 #include <nlohmann/json.hpp>
 
 #include "engine/util/AtomicFile.h"
+#include "engine/util/Error.h"
+#include "engine/util/JsonDepth.h"
 
 namespace momask::ui {
 namespace {
 
+using nlohmann::json;
+
+// Whether the number `j` can become a T without overflow (converting a double beyond T's range is
+// undefined behaviour, and an infinite float would be saved as null).
 template <typename T>
-void read(const nlohmann::json& j, const char* key, T& value) {
-    if (j.contains(key) && !j[key].is_null()) value = j[key].get<T>();
+bool fits(const json& j) {
+    if constexpr (std::is_floating_point_v<T>) {
+        return !j.is_number_float() || std::abs(j.get<double>()) <= static_cast<double>(std::numeric_limits<T>::max());
+    } else {
+        static_assert(std::is_signed_v<T>, "signed integer fields only");
+        constexpr double bound = -static_cast<double>(std::numeric_limits<T>::min());   // 2^31 for int
+        if (j.is_number_float()) return j.get<double>() >= -bound && j.get<double>() < bound;
+        if (j.is_number_unsigned()) return j.get<unsigned long long>() <= static_cast<unsigned long long>(std::numeric_limits<T>::max());
+        const long long v = j.get<long long>();
+        return v >= std::numeric_limits<T>::min() && v <= std::numeric_limits<T>::max();
+    }
+}
+
+template <typename T>
+void read(const json& section, const char* key, T& value) {
+    const auto it = section.find(key);
+    if (it == section.end() || it->is_null()) return;
+    if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
+        if (it->is_number() && !fits<T>(*it)) throw Error(std::string("\"") + key + "\": " + it->dump() + " is out of range");
+    }
+    value = it->get<T>();
+}
+
+// The object under `name`, or null when there is none (a value that is not an object is ignored).
+const json* section(const json& j, const char* name) {
+    const auto it = j.find(name);
+    return it != j.end() && it->is_object() ? &*it : nullptr;
 }
 
 }  // namespace
@@ -25,35 +60,42 @@ void PanelSizes::clamp() {
 
 StudioSettings StudioSettings::load(const std::filesystem::path& file, std::string& warning) {
     StudioSettings s;
-    if (!std::filesystem::exists(file)) return s;
+    std::error_code missing;
+    if (!std::filesystem::exists(file, missing)) {
+        if (missing) warning = file.string() + ": settings ignored (" + missing.message() + ")";
+        return s;
+    }
     try {
-        const nlohmann::json j = nlohmann::json::parse(readFileBytes(file));
-        if (const auto p = j.value("panels", nlohmann::json::object()); p.is_object()) {
-            read(p, "left", s.panels.left);
-            read(p, "right", s.panels.right);
-            read(p, "bottom", s.panels.bottom);
+        bool tooDeep = false;
+        const json j = parseJsonWithin(readFileBytes(file), kMaxJsonDepth, tooDeep, /*allowExceptions=*/true);
+        if (tooDeep) throw Error("nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+        if (!j.is_object()) throw Error("not a JSON object");
+        if (const json* p = section(j, "panels")) {
+            read(*p, "left", s.panels.left);
+            read(*p, "right", s.panels.right);
+            read(*p, "bottom", s.panels.bottom);
         }
-        if (const auto v = j.value("view", nlohmann::json::object()); v.is_object()) {
-            read(v, "character", s.view.character);
-            read(v, "figure", s.view.figure);
-            read(v, "side_by_side", s.view.sideBySide);
-            read(v, "centre_figure", s.view.centreFigure);
-            read(v, "trail", s.view.trail);
-            read(v, "contacts", s.view.contacts);
-            read(v, "follow", s.view.follow);
+        if (const json* v = section(j, "view")) {
+            read(*v, "character", s.view.character);
+            read(*v, "figure", s.view.figure);
+            read(*v, "side_by_side", s.view.sideBySide);
+            read(*v, "centre_figure", s.view.centreFigure);
+            read(*v, "trail", s.view.trail);
+            read(*v, "contacts", s.view.contacts);
+            read(*v, "follow", s.view.follow);
         }
-        if (const auto g = j.value("generate", nlohmann::json::object()); g.is_object()) {
-            read(g, "seconds", s.prompt.seconds);
-            read(g, "seed", s.prompt.seed);
-            read(g, "steps", s.prompt.steps);
-            read(g, "guidance", s.prompt.guidance);
-            read(g, "variants", s.prompt.variants);
+        if (const json* g = section(j, "generate")) {
+            read(*g, "seconds", s.prompt.seconds);
+            read(*g, "seed", s.prompt.seed);
+            read(*g, "steps", s.prompt.steps);
+            read(*g, "guidance", s.prompt.guidance);
+            read(*g, "variants", s.prompt.variants);
         }
-        if (const auto r = j.value("rewrite", nlohmann::json::object()); r.is_object()) {
-            read(r, "enabled", s.rewrite.enabled);
-            read(r, "base_url", s.rewrite.baseUrl);
-            read(r, "model", s.rewrite.model);
-            read(r, "timeout_seconds", s.rewrite.timeoutSeconds);
+        if (const json* r = section(j, "rewrite")) {
+            read(*r, "enabled", s.rewrite.enabled);
+            read(*r, "base_url", s.rewrite.baseUrl);
+            read(*r, "model", s.rewrite.model);
+            read(*r, "timeout_seconds", s.rewrite.timeoutSeconds);
         }
     } catch (const std::exception& e) {
         warning = file.string() + ": settings ignored (" + e.what() + ")";

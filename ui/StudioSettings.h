@@ -9,8 +9,8 @@
 #include <string>
 
 #include "engine/rewrite/PromptRewriter.h"
-#include "ui/PromptPanel.h"
-#include "ui/ViewportPanel.h"
+#include "ui/PromptSettings.h"
+#include "ui/ViewOptions.h"
 
 namespace momask::ui {
 
@@ -25,7 +25,9 @@ struct StudioSettings {
     PromptSettings prompt;
     rewrite::RewriteSettings rewrite;   // timeoutSeconds clamped to 1..300 on load
 
-    // Defaults when `file` is absent; `warning` gets the reason when it exists but cannot be used.
+    // Defaults when `file` is absent; `warning` gets the reason when it exists but cannot be used
+    // (not JSON, not an object, nested deeper than kMaxJsonDepth, a field of the wrong type or a
+    // number beyond its field's type). Never throws. What it returns saves and loads back unchanged.
     static StudioSettings load(const std::filesystem::path& file, std::string& warning);
     void save(const std::filesystem::path& file) const;   // throws momask::Error naming the file
 };

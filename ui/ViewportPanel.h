@@ -12,18 +12,9 @@
 #include "ui/CharacterView.h"
 #include "ui/MotionTrack.h"
 #include "ui/Notifications.h"
+#include "ui/ViewOptions.h"
 
 namespace momask::ui {
-
-struct ViewOptions {
-    bool character = true;      // the skinned character
-    bool figure = true;         // the stick figure
-    bool sideBySide = true;     // stick figure beside the character (else overlaid, drawn on top)
-    bool centreFigure = false;  // side by side: the stick figure walks in place
-    bool trail = true;          // root path on the floor
-    bool contacts = true;       // feet in contact this frame
-    bool follow = true;         // the camera target follows the root
-};
 
 class ViewportPanel {
 public:

@@ -15,13 +15,13 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include "engine/rewrite/HttpResponseReader.h"
 #include "engine/util/Error.h"
 
 namespace momask::rewrite {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr size_t kMaxResponseBytes = 16u << 20;
 constexpr int kCancelPollMs = 100;   // how often a wait looks at the cancel flag
 
 struct Url {
@@ -31,12 +31,6 @@ struct Url {
 std::string lower(std::string s) {
     std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     return s;
-}
-
-std::string trim(std::string_view s) {
-    const size_t b = s.find_first_not_of(" \t");
-    if (b == std::string_view::npos) return {};
-    return std::string(s.substr(b, s.find_last_not_of(" \t") - b + 1));
 }
 
 Url parseUrl(const std::string& url) {
@@ -78,7 +72,8 @@ std::string secondsText(double s) {
     return text;
 }
 
-// One TCP connection with a deadline for everything done on it; reads are buffered.
+// One TCP connection with a deadline for everything done on it; HttpResponseReader buffers and parses
+// what receive() brings.
 class Connection {
 public:
     Connection(const std::string& what, double timeoutSeconds, const std::atomic<bool>* cancel)
@@ -133,38 +128,27 @@ public:
         }
     }
 
-    // The next line without its CRLF (or LF).
-    std::string readLine() {
-        size_t eol;
-        while ((eol = buffer_.find('\n', pos_)) == std::string::npos)
-            if (!fill()) throw fail("the connection closed in the middle of a line");
-        std::string line = buffer_.substr(pos_, eol - pos_);
-        pos_ = eol + 1;
-        if (!line.empty() && line.back() == '\r') line.pop_back();
-        return line;
-    }
-
-    std::string readExactly(size_t n, const char* what) {
-        while (buffer_.size() - pos_ < n)
-            if (!fill())
-                throw fail("the connection closed after " + std::to_string(buffer_.size() - pos_) + " of " + std::to_string(n) + " " + what);
-        std::string out = buffer_.substr(pos_, n);
-        pos_ += n;
-        return out;
-    }
-
-    std::string readToEnd() {
-        while (fill()) {
+    // The byte source of HttpResponseReader: appends what the socket has to `buffer`; false at the
+    // end of the connection.
+    bool receive(std::string& buffer) {
+        char chunk[16384];
+        for (;;) {
+            wait(POLLIN, "waiting for the response");
+            const ssize_t n = ::recv(fd_, chunk, sizeof chunk, 0);
+            if (n > 0) {
+                buffer.append(chunk, static_cast<size_t>(n));
+                return true;
+            }
+            if (n == 0) return false;
+            if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) continue;
+            if (errno == ECONNRESET) return false;
+            throw fail(std::string("reading the response failed (") + std::strerror(errno) + ")");
         }
-        std::string out = buffer_.substr(pos_);
-        pos_ = buffer_.size();
-        return out;
     }
-
-    Error fail(const std::string& why) const { return Error(what_ + ": " + why); }
-    Error tooLarge() const { return fail("the response is larger than " + std::to_string(kMaxResponseBytes >> 20) + " MiB"); }
 
 private:
+    Error fail(const std::string& why) const { return Error(what_ + ": " + why); }
+
     // Polls in short slices (to see `cancel`) until `events` is ready or the deadline passes.
     void wait(short events, const std::string& doing) {
         for (;;) {
@@ -178,51 +162,12 @@ private:
         }
     }
 
-    // Appends what the socket has to the buffer; false at the end of the connection.
-    bool fill() {
-        if (buffer_.size() > kMaxResponseBytes) throw tooLarge();
-        char chunk[16384];
-        for (;;) {
-            wait(POLLIN, "waiting for the response");
-            const ssize_t n = ::recv(fd_, chunk, sizeof chunk, 0);
-            if (n > 0) {
-                buffer_.append(chunk, static_cast<size_t>(n));
-                return true;
-            }
-            if (n == 0) return false;
-            if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) continue;
-            if (errno == ECONNRESET) return false;
-            throw fail(std::string("reading the response failed (") + std::strerror(errno) + ")");
-        }
-    }
-
     std::string what_;
     double timeout_;
     const std::atomic<bool>* cancel_;
     Clock::time_point deadline_;
     int fd_ = -1;
-    std::string buffer_;
-    size_t pos_ = 0;
 };
-
-std::string readChunkedBody(Connection& c) {
-    std::string body;
-    for (;;) {
-        const std::string line = c.readLine();
-        const std::string size = trim(line.substr(0, line.find(';')));   // chunk extensions are ignored
-        const bool hex = !size.empty() && size.size() <= 8 &&
-                         std::all_of(size.begin(), size.end(), [](unsigned char ch) { return std::isxdigit(ch); });
-        if (!hex) throw c.fail("bad chunk size line '" + line.substr(0, 40) + "' in a chunked response");
-        const size_t n = std::stoul(size, nullptr, 16);
-        if (n == 0) break;
-        if (body.size() + n > kMaxResponseBytes) throw c.tooLarge();
-        body += c.readExactly(n, "bytes of a chunk");
-        if (!c.readLine().empty()) throw c.fail("a chunk does not end with CRLF");
-    }
-    while (!c.readLine().empty()) {   // trailer fields, up to the blank line
-    }
-    return body;
-}
 
 }  // namespace
 
@@ -243,40 +188,8 @@ HttpResponse httpPost(const std::string& url, const std::vector<HttpHeader>& hea
     c.send(request);
     c.send(body);
 
-    HttpResponse r;
-    std::string contentLength;
-    bool chunked = false;
-    do {   // skips interim 1xx responses
-        const std::string status = c.readLine();
-        int code = 0;
-        if (status.rfind("HTTP/1.", 0) != 0 || status.size() < 12 || std::sscanf(status.c_str() + 9, "%3d", &code) != 1)
-            throw c.fail("not an HTTP reply: '" + status.substr(0, 60) + "'");
-        r.status = code;
-        r.reason = trim(status.substr(12));
-        contentLength.clear();
-        chunked = false;
-        for (std::string line = c.readLine(); !line.empty(); line = c.readLine()) {
-            const size_t colon = line.find(':');
-            if (colon == std::string::npos) continue;
-            const std::string name = lower(trim(line.substr(0, colon))), value = trim(line.substr(colon + 1));
-            if (name == "transfer-encoding") chunked = lower(value).find("chunked") != std::string::npos;
-            if (name == "content-length") contentLength = value;
-        }
-    } while (r.status >= 100 && r.status < 200);
-
-    if (chunked) {
-        r.body = readChunkedBody(c);
-    } else if (!contentLength.empty()) {
-        const bool digits = contentLength.size() <= 9 &&
-                            std::all_of(contentLength.begin(), contentLength.end(), [](unsigned char ch) { return std::isdigit(ch); });
-        if (!digits) throw c.fail("bad Content-Length '" + contentLength + "'");
-        const size_t n = std::stoul(contentLength);
-        if (n > kMaxResponseBytes) throw c.tooLarge();
-        r.body = c.readExactly(n, "body bytes");
-    } else {
-        r.body = c.readToEnd();
-    }
-    return r;
+    HttpResponseReader reader("POST " + url, [&c](std::string& buffer) { return c.receive(buffer); });
+    return reader.read();
 }
 
 }  // namespace momask::rewrite

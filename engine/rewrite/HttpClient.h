@@ -2,7 +2,8 @@
 // A minimal blocking HTTP/1.1 client over POSIX sockets, enough for an OpenAI-compatible endpoint on
 // the local network: plain http:// only (no TLS: an https:// URL is refused with a message saying
 // so), one request per connection ("Connection: close"), responses framed by Content-Length, chunked
-// transfer encoding, or the end of the connection. Call it from a worker thread, never the UI's.
+// transfer encoding, or the end of the connection (the parsing is HttpResponseReader's, which works
+// on any byte source). Call it from a worker thread, never the UI's.
 //
 //   HttpResponse r = httpPost("http://127.0.0.1:8080/v1/chat/completions",
 //                             {{"Content-Type", "application/json"}}, body, 30.0);

@@ -4,12 +4,14 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string_view>
 #include <utility>
 
 #include <nlohmann/json.hpp>
 
 #include "engine/rewrite/HttpClient.h"
 #include "engine/util/Error.h"
+#include "engine/util/JsonDepth.h"
 
 namespace momask::rewrite {
 namespace {
@@ -94,8 +96,10 @@ PromptRewrite PromptRewriter::parseContent(const std::string& content) const {
     const std::string text = think == std::string::npos ? content : content.substr(think + 8);
     const size_t open = text.find('{'), close = text.rfind('}');
     json answer;
+    bool tooDeep = false;
     if (open != std::string::npos && close != std::string::npos && close > open)
-        answer = json::parse(text.substr(open, close - open + 1), nullptr, false);
+        answer = parseJsonWithin(std::string_view(text).substr(open, close - open + 1), kMaxJsonDepth, tooDeep);
+    if (tooDeep) throw Error(where + "is nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
     if (!answer.is_object())
         throw Error(where + "is not a JSON object {\"description\": \"...\", \"seconds\": N}: '" + excerpt(content) + "'");
 
@@ -127,13 +131,18 @@ PromptRewrite PromptRewriter::rewrite(const std::string& prompt, const std::atom
     if (trim(prompt).empty()) throw Error("prompt rewriting: the prompt is empty");
     std::vector<HttpHeader> headers = {{"Content-Type", "application/json"}, {"Accept", "application/json"}};
     if (const char* key = std::getenv(kApiKeyVariable); key && *key) headers.emplace_back("Authorization", std::string("Bearer ") + key);
+    return parseReply(httpPost(endpoint(), headers, requestBody(prompt), settings_.timeoutSeconds, cancel));
+}
+
+PromptRewrite PromptRewriter::parseReply(const HttpResponse& response) const {
     const std::string url = endpoint();
-    const HttpResponse response = httpPost(url, headers, requestBody(prompt), settings_.timeoutSeconds, cancel);
     if (response.status < 200 || response.status > 299)
         throw Error(url + ": HTTP " + std::to_string(response.status) + (response.reason.empty() ? "" : " " + response.reason) +
                     (response.body.empty() ? std::string() : ": " + excerpt(response.body)));
 
-    const json reply = json::parse(response.body, nullptr, false);
+    bool tooDeep = false;
+    const json reply = parseJsonWithin(response.body, kMaxJsonDepth, tooDeep);
+    if (tooDeep) throw Error(url + ": the reply is nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
     if (reply.is_discarded()) throw Error(url + ": the reply is not JSON: '" + excerpt(response.body) + "'");
     if (reply.is_object() && reply.contains("error")) throw Error(url + ": the endpoint answered an error: " + excerpt(reply["error"].dump()));
     const bool hasChoice = reply.is_object() && reply.contains("choices") && reply["choices"].is_array() && !reply["choices"].empty();

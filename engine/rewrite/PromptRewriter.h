@@ -15,6 +15,8 @@
 #include <atomic>
 #include <string>
 
+#include "engine/rewrite/HttpClient.h"
+
 namespace momask::rewrite {
 
 inline constexpr const char* kApiKeyVariable = "MOMASK_LLM_API_KEY";
@@ -52,6 +54,11 @@ public:
 
     std::string endpoint() const;                               // {baseUrl}/chat/completions
     std::string requestBody(const std::string& prompt) const;   // the JSON sent (no key in it)
+    // The endpoint's HTTP answer to a rewrite, the part of rewrite() after the request: a 2xx status,
+    // a JSON reply without "error", choices[0].message.content a string, read by parseContent.
+    // momask::Error naming the URL and what was wrong (never another exception, whatever the bytes;
+    // a reply or content nested deeper than kMaxJsonDepth levels is refused, see JsonDepth.h).
+    PromptRewrite parseReply(const HttpResponse& response) const;
     // The answer's content (the model's text) to a rewrite; momask::Error naming the field.
     PromptRewrite parseContent(const std::string& content) const;
 

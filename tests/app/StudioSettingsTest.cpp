@@ -5,6 +5,8 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <string>
+#include <utility>
 
 #include "TestData.h"
 #include "engine/util/AtomicFile.h"
@@ -88,6 +90,48 @@ TEST(StudioSettings, BrokenFileIsReportedAndIgnoredAndOutOfRangeSizesAreClamped)
     const StudioSettings t = StudioSettings::load(dir / "typed.json", warning);
     EXPECT_NE(warning.find("typed.json"), std::string::npos);
     EXPECT_TRUE(t.view.trail);
+}
+
+// Found by the settings fuzzer (tests/fuzz/FuzzSettings.cpp): a number beyond its field's type was
+// converted anyway (undefined behaviour; a float of 1e39 became infinity, which saves as null), and a
+// file of 100 000 nested '[' overflowed the stack when a section was copied out of it. Now each is a
+// warning naming the problem, and the defaults.
+TEST(StudioSettings, NumbersBeyondTheirFieldAndDeepNestingAreWarningsNotCrashes) {
+    const auto dir = test::scratchDir();
+    const std::pair<std::string, std::string> cases[] = {
+        {R"({"generate": {"seconds": 1e39}})", "\"seconds\": 1e+39 is out of range"},
+        {R"({"panels": {"left": -1e300}})", "\"left\": -1e+300 is out of range"},
+        {R"({"generate": {"seed": 1e10}})", "\"seed\": 10000000000.0 is out of range"},
+        {R"({"generate": {"steps": 2147483648}})", "\"steps\": 2147483648 is out of range"},
+        {R"({"generate": {"variants": -2147483649}})", "\"variants\": -2147483649 is out of range"},
+        {"{\"panels\": " + std::string(100000, '[') + std::string(100000, ']') + "}", "nested deeper than 64 levels"},
+        {"[1, 2]", "not a JSON object"},
+    };
+    for (const auto& [text, expected] : cases) {
+        std::ofstream(dir / "odd.json", std::ios::trunc) << text;
+        std::string warning;
+        const StudioSettings s = StudioSettings::load(dir / "odd.json", warning);
+        EXPECT_NE(warning.find("odd.json: settings ignored"), std::string::npos) << warning;
+        EXPECT_NE(warning.find(expected), std::string::npos) << text.substr(0, 80) << " -> " << warning;
+        EXPECT_FLOAT_EQ(s.prompt.seconds, PromptSettings{}.seconds);
+        EXPECT_EQ(s.prompt.seed, PromptSettings{}.seed);
+    }
+
+    // The extremes that do fit are read (and survive a save), and a float field takes an integer.
+    std::ofstream(dir / "edge.json", std::ios::trunc)
+        << R"({"generate": {"seed": -2147483648, "steps": 2147483647.0, "seconds": 3e38, "guidance": 7}})";
+    std::string warning;
+    const StudioSettings edge = StudioSettings::load(dir / "edge.json", warning);
+    EXPECT_TRUE(warning.empty()) << warning;
+    EXPECT_EQ(edge.prompt.seed, -2147483647 - 1);
+    EXPECT_EQ(edge.prompt.steps, 2147483647);
+    EXPECT_FLOAT_EQ(edge.prompt.seconds, 3e38f);
+    EXPECT_FLOAT_EQ(edge.prompt.guidance, 7.0f);
+    edge.save(dir / "edge-saved.json");
+    const StudioSettings back = StudioSettings::load(dir / "edge-saved.json", warning);
+    EXPECT_TRUE(warning.empty()) << warning;
+    EXPECT_EQ(back.prompt.seed, edge.prompt.seed);
+    EXPECT_EQ(back.prompt.seconds, edge.prompt.seconds);
 }
 
 }  // namespace

@@ -1,6 +1,9 @@
 // The plain HTTP/1.1 client the prompt rewriter talks through, against a local server: framing
-// (Content-Length, chunked, to the end), the request it sends, and failures that name the URL.
+// (Content-Length, chunked, to the end), the request it sends, and failures that name the URL; and
+// its response parser, HttpResponseReader, on bytes in memory handed over in small pieces.
 #include "engine/rewrite/HttpClient.h"
+
+#include <algorithm>
 
 #include <chrono>
 #include <thread>
@@ -9,6 +12,7 @@
 
 #include "LocalHttpServer.h"
 #include "TestData.h"
+#include "engine/rewrite/HttpResponseReader.h"
 
 using namespace momask;
 using rewrite::httpPost;
@@ -18,6 +22,19 @@ namespace {
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// `bytes` read by an HttpResponseReader whose source hands them over `piece` bytes at a time.
+rewrite::HttpResponse readInPieces(const std::string& bytes, size_t piece) {
+    size_t at = 0;
+    rewrite::HttpResponseReader reader("POST http://test/v1", [&](std::string& buffer) {
+        if (at == bytes.size()) return false;
+        const size_t n = std::min(piece, bytes.size() - at);
+        buffer.append(bytes, at, n);
+        at += n;
+        return true;
+    });
+    return reader.read();
 }
 
 }  // namespace
@@ -106,4 +123,51 @@ TEST(HttpClient, HttpsAndMalformedUrlsAreRefusedBeforeConnecting) {
     EXPECT_NE(test::errorOf([] { httpPost("http://localhost:99999/v1", {}, "", 1.0); }).find("bad port '99999'"),
               std::string::npos);
     EXPECT_NE(test::errorOf([] { httpPost("http://localhost/v1", {}, "", 0.0); }).find("timeout"), std::string::npos);
+}
+
+TEST(HttpResponseReader, ChunkedBodyArrivingByteByByteIsReassembled) {
+    const std::string bytes =
+        "HTTP/1.1 200 OK\r\nTransfer-Encoding: chunked\r\nContent-Length: 3\r\n\r\n"
+        "5;name=value\r\nhello\r\n7\r\n, world\r\n0\r\nX-Trailer: yes\r\n\r\n";
+    for (size_t piece : {1, 2, 5, 1000}) {
+        const rewrite::HttpResponse r = readInPieces(bytes, piece);
+        EXPECT_EQ(r.status, 200);
+        EXPECT_EQ(r.reason, "OK");
+        EXPECT_EQ(r.body, "hello, world") << "pieces of " << piece;   // chunked wins over Content-Length
+    }
+}
+
+TEST(HttpResponseReader, ContentLengthBodyEndsAtTheLength) {
+    const rewrite::HttpResponse r = readInPieces("HTTP/1.1 404 Not Found\ncontent-length:  4 \n\nnopeEXTRA", 3);
+    EXPECT_EQ(r.status, 404);
+    EXPECT_EQ(r.reason, "Not Found");
+    EXPECT_EQ(r.body, "nope");
+    EXPECT_EQ(readInPieces("HTTP/1.0 200 OK\r\n\r\nto the end", 4).body, "to the end");
+}
+
+TEST(HttpResponseReader, InterimContinueIsSkipped) {
+    const rewrite::HttpResponse r = readInPieces(
+        "HTTP/1.1 100 Continue\r\n\r\nHTTP/1.1 102 Processing\r\nX: y\r\n\r\n"
+        "HTTP/1.1 200 OK\r\nContent-Length: 2\r\n\r\n{}",
+        7);
+    EXPECT_EQ(r.status, 200);
+    EXPECT_EQ(r.body, "{}");
+}
+
+TEST(HttpResponseReader, TruncatedAndMalformedResponsesSayWhatWasCutShort) {
+    const auto error = [](const std::string& bytes) { return test::errorOf([&] { readInPieces(bytes, 3); }); };
+    EXPECT_EQ(error("HTTP/1.1 200 OK\r\nContent-Length: 10\r\n\r\nfour"),
+              "POST http://test/v1: the connection closed after 4 of 10 body bytes");
+    EXPECT_EQ(error("HTTP/1.1 200 OK\r\nTransfer-Encoding: chunked\r\n\r\n10\r\nshort"),
+              "POST http://test/v1: the connection closed after 5 of 16 bytes of a chunk");
+    EXPECT_EQ(error("HTTP/1.1 200 OK\r\nContent-Le"), "POST http://test/v1: the connection closed in the middle of a line");
+    EXPECT_EQ(error("HTTP/1.1 100 Continue\r\n\r\n"), "POST http://test/v1: the connection closed in the middle of a line");
+    EXPECT_NE(error("HTTP/1.1 200 OK\r\nTransfer-Encoding: chunked\r\n\r\nzz\r\n").find("bad chunk size line 'zz'"),
+              std::string::npos);
+    EXPECT_NE(error("HTTP/1.1 200 OK\r\nTransfer-Encoding: chunked\r\n\r\n2\r\nabc\r\n").find("does not end with CRLF"),
+              std::string::npos);
+    EXPECT_NE(error("HTTP/1.1 200 OK\r\nContent-Length: -1\r\n\r\n").find("bad Content-Length '-1'"), std::string::npos);
+    EXPECT_NE(error("HTTP/1.1 200 OK\r\nContent-Length: 99999999\r\n\r\n").find("larger than 16 MiB"), std::string::npos);
+    EXPECT_NE(error("").find("in the middle of a line"), std::string::npos);
+    EXPECT_NE(error("ICY 200 OK\r\n\r\n").find("not an HTTP reply: 'ICY 200 OK'"), std::string::npos);
 }

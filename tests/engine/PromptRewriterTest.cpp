@@ -127,6 +127,35 @@ TEST(PromptRewriter, MalformedRepliesNameWhatIsWrong) {
     }
 }
 
+TEST(PromptRewriter, ParseReplyReadsAResponseWithoutANetwork) {
+    const PromptRewriter rewriter{RewriteSettings{}};
+    rewrite::HttpResponse ok;
+    ok.status = 200;
+    ok.body = LocalHttpServer::chatReply(kGood);
+    EXPECT_DOUBLE_EQ(rewriter.parseReply(ok).seconds, 4.0);
+    rewrite::HttpResponse busy{503, "Service Unavailable", "loading"};
+    EXPECT_EQ(test::errorOf([&] { rewriter.parseReply(busy); }),
+              "http://127.0.0.1:8080/v1/chat/completions: HTTP 503 Service Unavailable: loading");
+}
+
+// Found by the answer fuzzer (tests/fuzz/FuzzHttpAnswer.cpp): an "error" or a content field nested
+// 100 000 levels deep parsed fine, then overflowed the stack when the error message quoted it.
+TEST(PromptRewriter, DeeplyNestedRepliesAreRefusedWithoutOverflowingTheStack) {
+    const PromptRewriter rewriter{RewriteSettings{}};
+    const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+    rewrite::HttpResponse error{200, "OK", "{\"error\": " + deep + "}"};
+    EXPECT_EQ(test::errorOf([&] { rewriter.parseReply(error); }),
+              "http://127.0.0.1:8080/v1/chat/completions: the reply is nested deeper than 64 levels");
+    const std::string content = "{\"description\": " + deep + ", \"seconds\": 4}";
+    EXPECT_NE(test::errorOf([&] { rewriter.parseContent(content); }).find("the model's answer is nested deeper than 64 levels"),
+              std::string::npos);
+    rewrite::HttpResponse wrapped{200, "OK", LocalHttpServer::chatReply(content)};
+    EXPECT_NE(test::errorOf([&] { rewriter.parseReply(wrapped); }).find("nested deeper than 64 levels"), std::string::npos);
+    // Shallower nesting is quoted as before.
+    rewrite::HttpResponse shallow{200, "OK", "{\"error\": [[[\"overloaded\"]]]}"};
+    EXPECT_NE(test::errorOf([&] { rewriter.parseReply(shallow); }).find("answered an error: [[[\"overloaded\"]]]"), std::string::npos);
+}
+
 TEST(PromptRewriter, SecondsAreClampedIntoTheModelsRange) {
     const PromptRewriter rewriter(RewriteSettings{}, rewrite::DurationLimits{1.0, 320.0 / 30.0});
     const rewrite::PromptRewrite longer = rewriter.parseContent(R"({"description": "jogs", "seconds": 30})");
