@@ -75,6 +75,13 @@ cat >"$out/corpus/settings/settings.json" <<'JSON'
 }
 JSON
 
+# The harnesses that read a path write each input to a file in TMPDIR: in memory where there is a
+# tmpfs (on disk the settings harness, which saves and fsyncs, runs ~30x slower).
+if [ -z "${TMPDIR:-}" ] && [ -d /dev/shm ] && [ -w /dev/shm ]; then
+    export TMPDIR=/dev/shm/momask-fuzz-$$
+    mkdir -p "$TMPDIR"
+    trap 'rm -rf "$TMPDIR"' EXIT
+fi
 names=("$@")
 [ ${#names[@]} -gt 0 ] || names=(bvh gltf project datasetcache promptchecks safetensors httpanswer settings)
 status=0
