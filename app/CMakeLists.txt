@@ -17,3 +17,14 @@ if(MOMASK_BUILD_APP)
   target_include_directories(momask-studio SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
   target_link_libraries(momask-studio PRIVATE momask_ui glfw momask_warnings)
 endif()
+
+# `cmake --install build --prefix P`: P/bin/momask and P/bin/momask-studio, P/lib/momask_spm.so
+# (engine/model/spm), P/share/momask/ (the shipped models, character, prompts and configs, found
+# there by engine/util/AssetPaths.h), the desktop entry and its icon.
+install(TARGETS momask RUNTIME DESTINATION bin)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/ DESTINATION share/momask)
+if(MOMASK_BUILD_APP)
+  install(TARGETS momask-studio RUNTIME DESTINATION bin)
+  install(FILES studio/momask-studio.desktop DESTINATION share/applications)
+  install(FILES studio/momask-studio.svg DESTINATION share/icons/hicolor/scalable/apps)
+endif()

@@ -31,6 +31,9 @@ target_link_libraries(momask_engine PUBLIC glm::glm nlohmann_json::nlohmann_json
 target_include_directories(momask_engine SYSTEM PRIVATE ${MOMASK_TINYGLTF_INCLUDE} ${WORDNET_INCLUDE_DIR})
 target_link_libraries(momask_engine PRIVATE ${WORDNET_LIBRARY})
 target_compile_definitions(momask_engine PUBLIC GLM_FORCE_CTOR_INIT GLM_ENABLE_EXPERIMENTAL)
+# Where an executable in this build folder finds the shipped assets (util/AssetPaths.h).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/util/AssetPaths.cpp PROPERTIES COMPILE_DEFINITIONS
+  "MOMASK_BUILD_DIR=\"${CMAKE_BINARY_DIR}\";MOMASK_SOURCE_ASSETS_DIR=\"${PROJECT_SOURCE_DIR}/assets\"")
 
 file(GLOB MOMASK_MODEL_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/model/*.cpp

@@ -65,4 +65,6 @@ if(TARGET momask-studio)
     pkg_check_modules(STB_TESTS REQUIRED IMPORTED_TARGET stb)
     target_link_libraries(app_tests PRIVATE PkgConfig::STB_TESTS)
   endif()
+  add_test(NAME Install.APrefixHasAWorkingCliAndApp
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install-test.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR})
 endif()

@@ -103,13 +103,13 @@ MotionModel MotionModel::load(const fs::path& path, InferenceDevice device) {
     return m;
 }
 
-fs::path defaultModelDirectory(const fs::path& executableDir) {
-    const fs::path buildTree = (executableDir / ".." / ".." / "assets" / "models" / "default").lexically_normal();
-    const fs::path installed = (executableDir / ".." / "share" / "momask" / "models" / "default").lexically_normal();
-    for (const fs::path& candidate : {installed, buildTree})
+fs::path defaultModelDirectory(const fs::path& executableDir, const BuildTree& tree) {
+    std::string tried;
+    for (const fs::path& candidate : assetCandidates(executableDir, "models/default", tree)) {
         if (fs::is_directory(candidate)) return candidate;
-    throw Error("no default model: neither " + installed.string() + " nor " + buildTree.string() +
-                " exists; give --model DIR (a model directory made by `momask train`)");
+        tried += (tried.empty() ? "" : " or ") + candidate.string();
+    }
+    throw Error("no default model: no folder " + tried + "; give --model DIR (a model directory made by `momask train`)");
 }
 
 fs::path executableDirectory() { return momask::executableDirectory(); }

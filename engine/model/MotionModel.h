@@ -28,6 +28,7 @@
 #include "engine/model/MotionTokenizer.h"
 #include "engine/model/RootRefiner.h"
 #include "engine/model/TextEncoder.h"
+#include "engine/util/AssetPaths.h"
 
 namespace momask::model {
 
@@ -73,11 +74,12 @@ private:
     std::shared_ptr<const lexicon::PromptReworder> reworder_;
 };
 
-// The model directory the product ships, relative to the directory of the running executable:
-// EXE_DIR/../share/momask/models/default (installed: PREFIX/bin/momask) or
-// EXE_DIR/../../assets/models/default (build tree: build/app/momask); the first that exists.
-// Throws momask::Error naming both places (and --model) when neither does.
-std::filesystem::path defaultModelDirectory(const std::filesystem::path& executableDir);
+// The model directory the product ships, found like every asset (util/AssetPaths.h):
+// EXE_DIR/../share/momask/models/default (installed: PREFIX/bin/momask), else the source tree's
+// assets/models/default for an executable inside `tree`'s build folder. Throws momask::Error
+// naming the places looked in (and --model) when none is a folder.
+std::filesystem::path defaultModelDirectory(const std::filesystem::path& executableDir,
+                                            const BuildTree& tree = BuildTree::compiledIn());
 // The directory of the running executable (/proc/self/exe).
 std::filesystem::path executableDirectory();
 

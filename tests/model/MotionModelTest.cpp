@@ -116,25 +116,23 @@ TEST(MotionModel, DeviceNames) {
     EXPECT_THROW(inferenceDeviceFromName("gpu", "--device"), Error);
 }
 
-TEST(MotionModel, TheDefaultModelIsFoundInTheBuildTreeOrTheInstallLayout) {
+TEST(MotionModel, TheDefaultModelIsFoundInTheInstallLayoutOrFromItsBuildFolder) {
     const fs::path root = test::scratchDir();
-    fs::create_directories(root / "build" / "app");
-    const std::string none = [&] {
-        try {
-            defaultModelDirectory(root / "build" / "app");
-        } catch (const Error& e) {
-            return std::string(e.what());
-        }
-        return std::string("(no error)");
-    }();
-    EXPECT_NE(none.find((root / "assets" / "models" / "default").string()), std::string::npos) << none;
+    const BuildTree tree{root / "elsewhere" / "build", root / "src" / "assets"};   // a build folder outside the source tree
+    fs::create_directories(tree.binaryDir / "app");
+    const std::string none = test::errorOf([&] { defaultModelDirectory(tree.binaryDir / "app", tree); });
+    EXPECT_NE(none.find((root / "src" / "assets" / "models" / "default").string()), std::string::npos) << none;
+    EXPECT_NE(none.find((tree.binaryDir / "share" / "momask" / "models" / "default").string()), std::string::npos) << none;
     EXPECT_NE(none.find("--model"), std::string::npos) << none;
 
-    fs::create_directories(root / "assets" / "models" / "default");
-    EXPECT_EQ(defaultModelDirectory(root / "build" / "app"), root / "assets" / "models" / "default");
+    fs::create_directories(root / "src" / "assets" / "models" / "default");
+    EXPECT_EQ(defaultModelDirectory(tree.binaryDir / "app", tree), root / "src" / "assets" / "models" / "default");
+
+    // An installed copy uses its own share/ and never the source tree: an incomplete install is an error.
     fs::create_directories(root / "prefix" / "bin");
+    EXPECT_NE(test::errorOf([&] { defaultModelDirectory(root / "prefix" / "bin", tree); }).find("no default model"), std::string::npos);
     fs::create_directories(root / "prefix" / "share" / "momask" / "models" / "default");
-    EXPECT_EQ(defaultModelDirectory(root / "prefix" / "bin"), root / "prefix" / "share" / "momask" / "models" / "default");
+    EXPECT_EQ(defaultModelDirectory(root / "prefix" / "bin", tree), root / "prefix" / "share" / "momask" / "models" / "default");
     EXPECT_TRUE(fs::is_directory(executableDirectory()));
 }
 
