@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <imgui.h>
+#include <malloc.h>
 
 #include "engine/util/AssetPaths.h"
 
@@ -70,7 +71,9 @@ bool FineTunePanel::start(const fs::path& baseModel, bool resume) {
         return false;
     }
     report_.reset();
-    seen_ = job_.state();
+    // Not job_.state(): a fine-tune that fails at once (a missing base model) may already have ended,
+    // and the next poll must still see that change (and say why).
+    seen_ = train::FineTuneState::Running;
     return true;
 }
 
@@ -78,6 +81,10 @@ void FineTunePanel::poll() {
     const train::FineTuneState state = job_.state();
     if (state == seen_) return;
     seen_ = state;
+    // Training freed its batches and activations, but glibc keeps freed memory for reuse: without
+    // handing it back the app stayed at 0.9-1.8 GB resident after a fine-tune of the default model
+    // (docs/SOAK.md), with 120 MB in use.
+    if (state == train::FineTuneState::Finished || state == train::FineTuneState::Failed) malloc_trim(0);
     if (state == train::FineTuneState::Finished) {
         report_ = job_.takeResult();
         if (report_)

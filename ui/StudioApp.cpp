@@ -141,9 +141,13 @@ bool StudioApp::startGeneration() {
     }
     jobForTimeline_ = false;
     progressPanel_.reset();
-    seenState_ = job_.state();
+    // Not job_.state(): a fast worker may already have finished, and the next poll must still see
+    // that change (and show the result).
+    seenState_ = generate::JobState::Loading;
     return true;
 }
+
+void StudioApp::cancelGeneration() { job_.cancel(); }
 
 bool StudioApp::startRewrite() {
     rewrite::DurationLimits limits;
@@ -214,7 +218,7 @@ void StudioApp::handleTimelineAction(const TimelineAction& a) {
         }
         jobForTimeline_ = true;
         progressPanel_.reset();
-        seenState_ = job_.state();
+        seenState_ = generate::JobState::Loading;   // as in startGeneration
         return;
     }
     const motion::Motion* current = track_ && !showingTimeline_ ? &track_->motion() : nullptr;
@@ -302,7 +306,7 @@ void StudioApp::drawGenerationSection() {
     const PromptPanel::Action action = promptPanel_.draw(busy, job_.maxSeconds(), settings_.rewrite.enabled,
                                                          rewriteJob_.state() == rewrite::RewriteState::Running);
     if (action == PromptPanel::Action::Generate) startGeneration();
-    if (action == PromptPanel::Action::Cancel) job_.cancel();
+    if (action == PromptPanel::Action::Cancel) cancelGeneration();
     if (action == PromptPanel::Action::Rewrite) startRewrite();
     if (action == PromptPanel::Action::CancelRewrite) rewriteJob_.cancel();
     const generate::JobState state = job_.state();

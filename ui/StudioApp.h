@@ -40,6 +40,13 @@ public:
     // What the Generate button does: starts the prompt panel's request on the worker. False (with a
     // notification) while a generation runs. The result arrives in a later frame().
     bool startGeneration();
+    // What the Cancel button does (for a generation, an inpainted range or an in-between alike): the
+    // worker stops before its next decoding step and the shown motion and timeline stay as they were.
+    void cancelGeneration();
+    // What the timeline panel's buttons do: edits go through the undo stack; Regenerate,
+    // RegenerateRange (inpainting a range of a clip) and GenerateInbetween start on the generation
+    // worker (refused with a notification while a generation runs) and land in a later frame().
+    void handleTimelineAction(const TimelineAction& action);
     // What the Rewrite button does: sends the prompt to the rewriting endpoint on a worker; the
     // rewrite (or a notification saying what failed) arrives in a later frame().
     bool startRewrite();
@@ -91,7 +98,6 @@ private:
     void drawModelSection();
     void drawDataWindows();
     void showAnnotated(AnnotationPanel::Shown shown);
-    void handleTimelineAction(const TimelineAction& action);
     void showTimelineTrack();
 
     std::filesystem::path settingsFile_;

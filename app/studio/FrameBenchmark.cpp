@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <numeric>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "app/studio/ProcStatus.h"
 #include "engine/util/AtomicFile.h"
 #include "ui/StudioApp.h"
 
@@ -15,20 +14,6 @@ namespace momask::studio {
 namespace {
 
 constexpr int kIdleFrames = 180;
-
-// A /proc/self/status field in MB ("VmRSS", "VmHWM").
-double procStatusMb(const std::string& field) {
-    std::ifstream status("/proc/self/status");
-    std::string line;
-    while (std::getline(status, line))
-        if (line.rfind(field + ":", 0) == 0) {
-            std::istringstream in(line.substr(field.size() + 1));
-            double kb = 0.0;
-            in >> kb;
-            return kb / 1024.0;
-        }
-    return 0.0;
-}
 
 struct Stats {
     double mean = 0.0, p95 = 0.0, max = 0.0;
