@@ -282,6 +282,10 @@ void SoakRun::waitRound(ui::StudioApp& app) {
         std::printf("soak: round %d/%d, %d finished, RSS %.0f MB\n", round_, o_.rounds, finished_, procStatusMb("VmRSS"));
         std::fflush(stdout);
     }
+    afterRound(app);
+}
+
+void SoakRun::afterRound(ui::StudioApp& app) {
     if (fineTunesAfter_[round_] > 0) {
         --fineTunesAfter_[round_];
         phase_ = Phase::StartFineTune;
@@ -384,14 +388,7 @@ void SoakRun::waitFineTune(ui::StudioApp& app) {
     checkFineTuneFolder(fineTuneOut_);
     std::error_code ignored;
     fs::remove_all(fineTuneOut_, ignored);
-    if (fineTunesAfter_[round_] > 0) {
-        --fineTunesAfter_[round_];
-        phase_ = Phase::StartFineTune;
-    } else if (round_ < o_.rounds) {
-        phase_ = Phase::StartRound;
-    } else {
-        endOfRounds(app);
-    }
+    afterRound(app);
 }
 
 // A fine-tune's new model folder is there whole (it loads) or not at all, and nothing partial is

@@ -137,6 +137,7 @@ private:
     bool rssChecked() const;   // the RSS limit applies (at least 50 rounds after the baseline)
     void startRound(ui::StudioApp& app);
     void waitRound(ui::StudioApp& app);
+    void afterRound(ui::StudioApp& app);   // the fine-tune trial due after this round, the next round, or the end
     void endOfRounds(ui::StudioApp& app);
     void startFineTune(ui::StudioApp& app);
     void waitFineTune(ui::StudioApp& app);
