@@ -1,5 +1,7 @@
 #include "engine/generate/GenerationFlops.h"
 
+#include <algorithm>
+
 namespace momask::generate {
 
 namespace {
@@ -21,8 +23,8 @@ double textEncoderFlops(const model::T5Config& c, const GenerationShape& s) {
     return s.prompts * c.numLayers * layer;
 }
 
-double transformerFlops(const model::TransformerConfig& c, const GenerationShape& s) {
-    const double S = c.layout.totalSlots(), L = s.textTokens, d = c.modelDim, F = c.feedForwardDim;
+double transformerFlops(const model::TransformerConfig& c, const GenerationShape& s, int latentLength) {
+    const double S = c.layout.validTotal(std::min(latentLength, c.layout.maxLatent)), L = s.textTokens, d = c.modelDim, F = c.feedForwardDim;
     const double guidedRows = 2.0 * s.motions;
     const double stepRows = s.guided ? guidedRows : s.motions;
     const double feedForward = 2.0 * linear(1, d, F);   // per position
@@ -65,7 +67,7 @@ GenerationFlops generationFlops(const model::T5Config& textEncoder, const model:
                                 const GenerationShape& shape) {
     GenerationFlops f;
     f.textEncoding = textEncoderFlops(textEncoder, shape);
-    f.transformer = transformerFlops(transformer, shape);
+    f.transformer = transformerFlops(transformer, shape, shape.frames / tokenizer.downFactor());
     f.decoding = decoderFlops(tokenizer, shape);
     f.refinement = refiner ? refinerFlops(*refiner, shape) : 0.0;
     return f;

@@ -9,7 +9,8 @@
 //                   projections, scores and weighted values, gated feed-forward, per layer.
 //   transformer     once per call for the 2B guided text rows (MaskedDecoder always builds both
 //                   branches): cond_emb, and per cross-attention layer the text keys/values; then
-//                   per step, over all S slots of the layout for 2B rows (guided) or B rows
+//                   per step, over the S slots a motion of `frames` frames occupies (the transformer
+//                   runs only those: S = layout.validTotal(frames / downFactor)) for 2B rows (guided) or B rows
 //                   (guidance scale 1): token projection, per layer self-attention (+ cross-
 //                   attention to the text, or in_context attention over text + slots) and the
 //                   feed-forward, and the output head.

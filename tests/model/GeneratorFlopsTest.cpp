@@ -44,7 +44,10 @@ TEST(GeneratorFlops, TransformerStepsAreTwiceItsSlotWeightsPerSlotPlusAttention)
     const Configs c;
     const model::MaskedTransformer transformer(c.parts.transformer);
     const auto& t = c.parts.transformer;
-    const double S = t.layout.totalSlots(), d = t.modelDim, L = 10;
+    // A motion of 10 latent frames occupies its slots only, not the layout's whole maxLatent.
+    const int latent = 10;
+    const double S = t.layout.validTotal(latent), d = t.modelDim, L = 10;
+    ASSERT_LT(S, t.layout.totalSlots());
     // Per step and row, every slot passes every weight except the embedding table, cond_emb and the
     // text keys/values of the cross-attention (computed once per generation).
     const double perSlotWeights = matmulWeights(*transformer, [](const std::string& name) {
@@ -53,6 +56,7 @@ TEST(GeneratorFlops, TransformerStepsAreTwiceItsSlotWeightsPerSlotPlusAttention)
     const double attention = t.layers * (4.0 * S * S * d + 4.0 * S * L * d);
 
     GenerationShape shape;
+    shape.frames = latent * c.parts.tokenizer.downFactor();
     shape.textTokens = 10;
     shape.steps = 1;
     const double one = c.flops(shape).transformer;
