@@ -7,9 +7,11 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 packages=(
   build-essential cmake ninja-build ccache pkg-config
   libtorch-dev libopenblas0-openmp          # OpenBLAS is mandatory: the reference BLAS is 33x slower
+  libgloo-dev                               # the Gloo headers of libtorch's c10d data-parallel training (engine/train/DataParallel)
   libsentencepiece-dev
   wordnet-dev wordnet-base                  # WordNet 3.0: prompts reworded into the words the model learnt
   libglfw3-dev libimgui-dev libglm-dev libtinygltf-dev libstb-dev nlohmann-json3-dev libcli11-dev
+  libdbus-1-dev                             # the desktop portal's file chooser (ui/PortalFileChooser)
   libgtest-dev
   clang-14 libclang-rt-14-dev               # libFuzzer + ASan/UBSan for the readers' fuzz harnesses (scripts/fuzz.sh)
   xvfb xauth libgl1-mesa-dri mesa-utils      # headless rendering for the app's tests

@@ -97,6 +97,10 @@ StudioSettings StudioSettings::load(const std::filesystem::path& file, std::stri
             read(*r, "model", s.rewrite.model);
             read(*r, "timeout_seconds", s.rewrite.timeoutSeconds);
         }
+        if (const auto it = j.find("recent_files"); it != j.end() && it->is_array()) {
+            for (auto f = it->rbegin(); f != it->rend(); ++f)   // oldest first, so the newest ends up first
+                if (f->is_string()) s.recent.add(f->get<std::string>());
+        }
     } catch (const std::exception& e) {
         warning = file.string() + ": settings ignored (" + e.what() + ")";
         return StudioSettings{};
@@ -107,7 +111,7 @@ StudioSettings StudioSettings::load(const std::filesystem::path& file, std::stri
 }
 
 void StudioSettings::save(const std::filesystem::path& file) const {
-    const nlohmann::json j = {
+    nlohmann::json j = {
         {"panels", {{"left", panels.left}, {"right", panels.right}, {"bottom", panels.bottom}}},
         {"view",
          {{"character", view.character}, {"figure", view.figure}, {"side_by_side", view.sideBySide},
@@ -117,8 +121,11 @@ void StudioSettings::save(const std::filesystem::path& file) const {
           {"variants", prompt.variants}}},
         {"rewrite",
          {{"enabled", rewrite.enabled}, {"base_url", rewrite.baseUrl}, {"model", rewrite.model},
-          {"timeout_seconds", rewrite.timeoutSeconds}}}};
-    writeFileAtomically(file, j.dump(2) + "\n");
+          {"timeout_seconds", rewrite.timeoutSeconds}}},
+        {"recent_files", nlohmann::json::array()}};
+    for (const std::filesystem::path& f : recent.files()) j["recent_files"].push_back(f.string());
+    // A file name that is not UTF-8 (Linux allows any bytes) is written with U+FFFD, not refused.
+    writeFileAtomically(file, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 std::filesystem::path settingsDirectory() {

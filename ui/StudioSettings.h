@@ -4,11 +4,12 @@
 // the environment: rewrite::kApiKeyVariable). A JSON file in the settings folder ($XDG_CONFIG_HOME/momask-studio or
 // ~/.config/momask-studio), written atomically; a missing or unreadable file gives the defaults
 // (an unreadable one is reported, not fatal), unknown fields are ignored so older and newer
-// versions can share it.
+// versions can share it. The File menu's recent files are kept here too.
 #include <filesystem>
 #include <string>
 
 #include "engine/rewrite/PromptRewriter.h"
+#include "ui/RecentFiles.h"
 #include "ui/PromptSettings.h"
 #include "ui/ViewOptions.h"
 
@@ -24,6 +25,7 @@ struct StudioSettings {
     ViewOptions view;
     PromptSettings prompt;
     rewrite::RewriteSettings rewrite;   // timeoutSeconds clamped to 1..300 on load
+    RecentFiles recent;                 // "recent_files": entries that are not strings are skipped
 
     // Defaults when `file` is absent; `warning` gets the reason when it exists but cannot be used
     // (not JSON, not an object, nested deeper than kMaxJsonDepth, a field of the wrong type or a

@@ -17,10 +17,10 @@ foreach(source ${harnesses})
     add_executable(${target} ${source} ${CMAKE_CURRENT_SOURCE_DIR}/ReplayMain.cpp)
     add_test(NAME fuzz_replay_${name} COMMAND ${target} ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
   endif()
-  # The fuzz build has no ui library: the settings reader is compiled into its harness (it needs
+  # The fuzz build has no ui library: the settings reader and its recent-files list are compiled into its harness (they need
   # only momask_engine's AtomicFile and nlohmann json; its header only plain ui/ headers).
   if(name STREQUAL "settings")
-    target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/ui/StudioSettings.cpp)
+    target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/ui/StudioSettings.cpp ${PROJECT_SOURCE_DIR}/ui/RecentFiles.cpp)
   endif()
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${target} PRIVATE momask_engine momask_warnings)

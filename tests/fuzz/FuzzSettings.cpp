@@ -20,7 +20,7 @@ bool same(const StudioSettings& a, const StudioSettings& b) {
            a.prompt.seed == b.prompt.seed && a.prompt.steps == b.prompt.steps && a.prompt.guidance == b.prompt.guidance &&
            a.prompt.variants == b.prompt.variants && a.rewrite.enabled == b.rewrite.enabled &&
            a.rewrite.baseUrl == b.rewrite.baseUrl && a.rewrite.model == b.rewrite.model &&
-           a.rewrite.timeoutSeconds == b.rewrite.timeoutSeconds;
+           a.rewrite.timeoutSeconds == b.rewrite.timeoutSeconds && a.recent.files() == b.recent.files();
 }
 
 }  // namespace
