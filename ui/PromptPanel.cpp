@@ -7,6 +7,8 @@
 
 #include <imgui.h>
 
+#include "ui/Tooltip.h"
+
 namespace momask::ui {
 
 generate::GenerationRequest PromptSettings::request() const {
@@ -33,19 +35,28 @@ PromptPanel::Action PromptPanel::draw(bool busy, double maxSeconds, bool rewrite
     const float top = maxSeconds > 0 ? static_cast<float>(maxSeconds) : 10.0f;
     ImGui::SetNextItemWidth(-90);
     ImGui::SliderFloat("seconds", &settings_.seconds, 0.5f, top, "%.1f s");
+    tooltip("Length of the motion, 0.5 s up to the model's longest clip (Ctrl+click to type a value).");
     settings_.seconds = std::clamp(settings_.seconds, 0.5f, top);
     ImGui::SetNextItemWidth(-90);
     ImGui::InputInt("seed", &settings_.seed);
+    tooltip("Random seed of the decoding: the same prompt, seed and settings give the same motion; "
+            "change it for another take.");
     ImGui::SetNextItemWidth(-90);
     ImGui::SliderInt("steps", &settings_.steps, 1, 48);
+    tooltip("Decoding steps L (1-48): how many rounds the transformer fixes tokens in. More steps refine the "
+            "motion and take proportionally longer; 16 is the default.");
     ImGui::SetNextItemWidth(-90);
     ImGui::SliderFloat("guidance", &settings_.guidance, 1.0f, 8.0f, "%.1f");
+    tooltip("Classifier-free guidance scale (1-8): how strongly the motion follows the text. 1 = off (the model's "
+            "unconditioned taste), 4 = default; high values follow the words harder but can look stiff.");
     ImGui::SetNextItemWidth(-90);
     ImGui::SliderInt("variants", &settings_.variants, 1, 8);
+    tooltip("Motions generated together for this prompt (1-8), from one batch: pick one under Variants. "
+            "Each extra variant adds to the generation time.");
     settings_.steps = std::max(1, settings_.steps);
     settings_.variants = std::clamp(settings_.variants, 1, 8);
 
-    const bool empty = settings_.prompt.find_first_not_of(" \t\r\n") == std::string::npos;
+    const bool empty = !canGenerate();
     Action action = Action::None;
     if (rewriteEnabled) {
         const ImGuiStyle& style = ImGui::GetStyle();
@@ -58,8 +69,7 @@ PromptPanel::Action PromptPanel::draw(bool busy, double maxSeconds, bool rewrite
             ImGui::BeginDisabled(empty);
             if (ImGui::Button("Rewrite###rewrite", size)) action = Action::Rewrite;
             ImGui::EndDisabled();
-            if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-                ImGui::SetTooltip("Ask the language model to describe the motion in detail and propose a duration");
+            tooltip("Ask the language model to describe the motion in detail and propose a duration");
         }
         ImGui::SameLine();
     }
@@ -69,13 +79,19 @@ PromptPanel::Action PromptPanel::draw(bool busy, double maxSeconds, bool rewrite
         ImGui::BeginDisabled(empty);
         if (ImGui::Button("Generate  (Ctrl+Enter)", ImVec2(-1, 0))) action = Action::Generate;
         ImGui::EndDisabled();
-        const ImGuiIO& io = ImGui::GetIO();
-        if (!empty && io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter))) action = Action::Generate;
     }
     if (rewriting) ImGui::TextDisabled("rewriting the prompt...");
     if (offer_) drawOffer(top);
     return action;
 }
+
+void PromptPanel::usePrompt(const std::string& prompt, float seconds) {
+    settings_.prompt = prompt;
+    settings_.seconds = seconds;
+    textSynced_ = false;
+}
+
+bool PromptPanel::canGenerate() const { return settings_.prompt.find_first_not_of(" \t\r\n") != std::string::npos; }
 
 void PromptPanel::offerRewrite(const rewrite::PromptRewrite& rewrite) {
     offer_ = rewrite;
@@ -112,6 +128,7 @@ void PromptPanel::drawRewriteSettings(rewrite::RewriteSettings& settings) {
         rewriteSynced_ = true;
     }
     ImGui::Checkbox("Rewrite button", &settings.enabled);
+    tooltip("Show a Rewrite button beside Generate that sends the prompt to the language model below.");
     ImGui::TextWrapped("A language model rewrites casual prompts into detailed motion descriptions, over any "
                        "OpenAI-compatible endpoint on plain http:// (e.g. llama.cpp's llama-server).");
     ImGui::SetNextItemWidth(-90);
@@ -122,6 +139,7 @@ void PromptPanel::drawRewriteSettings(rewrite::RewriteSettings& settings) {
     ImGui::SetNextItemWidth(-90);
     if (ImGui::SliderFloat("timeout", &timeout, 1.0f, 300.0f, "%.0f s", ImGuiSliderFlags_Logarithmic))
         settings.timeoutSeconds = std::clamp(timeout, 1.0f, 300.0f);
+    tooltip("How long to wait for the endpoint's answer, 1-300 s, before the rewrite fails.");
     const char* key = std::getenv(rewrite::kApiKeyVariable);
     ImGui::TextDisabled(key && *key ? "API key: from $%s (never saved)" : "API key: none ($%s is not set)", rewrite::kApiKeyVariable);
 }

@@ -2,7 +2,7 @@
 // The prompt panel: what to generate (text, duration, seed, steps, guidance, variants) and the
 // Generate / Cancel button; with prompt rewriting on, a Rewrite button and the rewrite it brought
 // back, editable, to accept (into the prompt and the duration) or discard. It only edits settings
-// and reports the buttons; StudioApp starts the jobs.
+// and reports the buttons; StudioApp starts the jobs (and handles Ctrl+Enter, ui/Shortcuts.h).
 #include <optional>
 #include <string>
 
@@ -17,6 +17,10 @@ public:
     enum class Action { None, Generate, Cancel, Rewrite, CancelRewrite };
 
     PromptSettings& settings() { return settings_; }
+    // The prompt has text to generate (what enables Generate and Ctrl+Enter).
+    bool canGenerate() const;
+    // Puts `prompt` and its duration into the prompt box (what clicking an example prompt does).
+    void usePrompt(const std::string& prompt, float seconds);
     // Draws into the current ImGui window. busy: a generation is loading or running (the button
     // reads Cancel); maxSeconds: the model's longest clip (0 while unknown); rewriteEnabled: show
     // the Rewrite button; rewriting: a rewrite is on its way (a spinner and its Cancel instead).

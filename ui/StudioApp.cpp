@@ -12,6 +12,7 @@
 #include "engine/motion/ForwardKinematics.h"
 #include "engine/util/AssetPaths.h"
 #include "engine/util/Error.h"
+#include "ui/Shortcuts.h"
 
 namespace momask::ui {
 namespace {
@@ -261,23 +262,28 @@ void StudioApp::pollGeneration() {
 }
 
 void StudioApp::handleShortcuts() {
-    const ImGuiIO& io = ImGui::GetIO();
-    if (io.WantTextInput) return;
-    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space))) playback_.togglePlay();
-    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow))) playback_.step(1);
-    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow))) playback_.step(-1);
-    // ImGui 1.86 names only a few letter keys (not F); the GLFW backend indexes keys by GLFW codes, which are ASCII for letters.
-    if (ImGui::IsKeyPressed('F')) viewport_.frameCharacter(playback_.frame());
-    if (io.KeyCtrl && ImGui::IsKeyPressed('Z')) {
-        if (io.KeyShift) timeline_.redo();
-        else timeline_.undo();
-        timelinePanel_.forget();
+    for (const ShortcutAction action : pressedShortcuts()) {
+        switch (action) {
+            case ShortcutAction::Generate:
+                if (!job_.busy() && promptPanel_.canGenerate()) startGeneration();
+                break;
+            case ShortcutAction::PlayPause: playback_.togglePlay(); break;
+            case ShortcutAction::NextFrame: playback_.step(1); break;
+            case ShortcutAction::PreviousFrame: playback_.step(-1); break;
+            case ShortcutAction::FrameCharacter: viewport_.frameCharacter(playback_.frame()); break;
+            case ShortcutAction::Undo:
+                timeline_.undo();
+                timelinePanel_.forget();
+                break;
+            case ShortcutAction::Redo:
+                timeline_.redo();
+                timelinePanel_.forget();
+                break;
+            case ShortcutAction::Save:
+                if (timeline_.projectPath()) saveProject(*timeline_.projectPath());
+                break;
+        }
     }
-    if (io.KeyCtrl && ImGui::IsKeyPressed('Y')) {
-        timeline_.redo();
-        timelinePanel_.forget();
-    }
-    if (io.KeyCtrl && ImGui::IsKeyPressed('S') && timeline_.projectPath()) saveProject(*timeline_.projectPath());
 }
 
 void StudioApp::drawMenu() {
@@ -298,8 +304,17 @@ void StudioApp::drawMenu() {
         if (ImGui::MenuItem("Frame character", "F")) viewport_.frameCharacter(playback_.frame());
         ImGui::EndMenu();
     }
+    drawHelpMenu();
     ImGui::EndMainMenuBar();
 }
+
+void StudioApp::drawHelpMenu() {
+    if (!ImGui::BeginMenu("Help")) return;
+    ImGui::MenuItem("Keyboard shortcuts", nullptr, &showShortcuts_);
+    ImGui::EndMenu();
+}
+
+void StudioApp::drawHelpWindows() { shortcutsWindow_.draw(&showShortcuts_); }
 
 void StudioApp::drawGenerationSection() {
     const bool busy = job_.busy();
@@ -495,6 +510,7 @@ void StudioApp::frame(float dt, double now) {
     drawBottomPanel();
     drawViewport();
     drawDataWindows();
+    drawHelpWindows();
     notifications_.draw(now);
 }
 

@@ -18,6 +18,7 @@
 #include "ui/Notifications.h"
 #include "ui/Playback.h"
 #include "ui/PromptPanel.h"
+#include "ui/ShortcutsWindow.h"
 #include "ui/StudioSettings.h"
 #include "ui/TimelineController.h"
 #include "ui/TimelinePanel.h"
@@ -65,6 +66,7 @@ public:
     // Selects take i of the annotation panel and plays it (what clicking it in the list does).
     bool showAnnotatedTake(int take);
     void showFineTune(bool shown) { showFineTune_ = shown; }
+    void showShortcuts(bool shown) { showShortcuts_ = shown; }
     // Writes the remembered layout and options (StudioSettings) now; errors become notifications.
     void saveSettings();
     // One UI frame: input, panels, viewport rendering. dt in seconds.
@@ -83,6 +85,8 @@ public:
 private:
     void handleShortcuts();
     void drawMenu();
+    void drawHelpMenu();
+    void drawHelpWindows();
     void drawLeftPanel();
     void drawRightPanel();
     void drawBottomPanel();
@@ -134,6 +138,9 @@ private:
     AnnotationPanel annotation_;
     FineTunePanel fineTune_;
     bool showAnnotation_ = false, showFineTune_ = false;
+
+    ShortcutsWindow shortcutsWindow_;
+    bool showShortcuts_ = false;
 };
 
 }  // namespace momask::ui
