@@ -24,6 +24,7 @@ public:
     // What the Start (resume = false) and Resume buttons do; false with a notification when refused.
     bool start(const std::filesystem::path& baseModel, bool resume);
     train::FineTuneJob& job() { return job_; }
+    bool running() const { return job_.state() == train::FineTuneState::Running; }
     const std::optional<train::FineTuneReport>& report() const { return report_; }
 
     char data[1024] = {}, out[1024] = {}, replay[1024] = {}, evaluator[1024] = {};

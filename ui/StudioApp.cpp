@@ -497,6 +497,13 @@ void StudioApp::drawViewport() {
     ImGui::PopStyleVar();
 }
 
+bool StudioApp::animating() const {
+    const generate::JobState job = job_.state();
+    return (playback_.playing() && (track_.has_value() || showingTimeline_)) || job == generate::JobState::Loading ||
+           job == generate::JobState::Running || rewriteJob_.state() == rewrite::RewriteState::Running ||
+           fineTune_.running();
+}
+
 void StudioApp::frame(float dt, double now) {
     pollGeneration();
     pollRewrite();

@@ -81,6 +81,9 @@ public:
     generate::JobState generationState() const { return seenState_; }
     const DecodingProgressPanel& decodingProgress() const { return progressPanel_; }
     bool hasMotion() const { return track_.has_value(); }
+    // Something on screen changes without input: a motion plays, or a generation, rewrite or
+    // fine-tune runs (its progress shows). Otherwise a frame is needed only after input.
+    bool animating() const;
 
 private:
     void handleShortcuts();

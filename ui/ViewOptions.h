@@ -12,6 +12,10 @@ struct ViewOptions {
     bool trail = true;          // root path on the floor
     bool contacts = true;       // feet in contact this frame
     bool follow = true;         // the camera target follows the root
+    // Viewport pixels per window pixel, in (0, 1]; the image is scaled up to the panel. Not
+    // remembered: ViewportPanel picks it from the renderer (0.5 under a software rasteriser, where a
+    // frame's cost grows with its pixels; 1 on a GPU).
+    float resolution = 1.0f;
 };
 
 }  // namespace momask::ui

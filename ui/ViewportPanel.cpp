@@ -7,14 +7,26 @@
 
 #include "engine/character/GltfReader.h"
 #include "engine/util/AssetPaths.h"
+#include "render/Gl.h"
 
 namespace momask::ui {
 namespace {
 constexpr float kSideBySide = 90.0f;   // cm between the character and the stick figure
+
+// Mesa's software rasterisers (and the old swrast), by the GL_RENDERER string they report.
+bool isSoftwareRenderer(const std::string& name) {
+    for (const char* software : {"llvmpipe", "softpipe", "Software Rasterizer", "SWR"})
+        if (name.find(software) != std::string::npos) return true;
+    return false;
+}
 }
 
 ViewportPanel::ViewportPanel(Notifications& notifications)
     : notifications_(notifications), renderer_(std::make_unique<render::SceneRenderer>()) {
+    const GLubyte* name = glGetString(GL_RENDERER);
+    rendererName_ = name ? reinterpret_cast<const char*>(name) : "unknown";
+    softwareRenderer_ = isSoftwareRenderer(rendererName_);
+    if (softwareRenderer_) options_.resolution = 0.5f;
     try {
         character_ = std::make_unique<CharacterView>(character::readGltf(findAsset("characters/default.glb")));
     } catch (const std::exception& e) {
@@ -92,7 +104,7 @@ void ViewportPanel::draw(int frame) {
         }
     }
     const ImVec2 avail = ImGui::GetContentRegionAvail();
-    const float scale = ImGui::GetIO().DisplayFramebufferScale.x;
+    const float scale = ImGui::GetIO().DisplayFramebufferScale.x * std::clamp(options_.resolution, 0.1f, 1.0f);
     target_.resize(static_cast<int>(avail.x * scale), static_cast<int>(avail.y * scale));
     if (options_.follow && track_ && track_->frameCount() > 0) {
         const glm::vec3 root = track_->pose(frame).positions[0];
@@ -139,6 +151,21 @@ void ViewportPanel::drawProperties() {
         ImGui::Checkbox("Root trail", &options_.trail);
         ImGui::SameLine();
         ImGui::Checkbox("Foot contacts", &options_.contacts);
+        const bool half = options_.resolution < 1.0f;
+        ImGui::SetNextItemWidth(110);
+        if (ImGui::BeginCombo("Resolution", half ? "Half" : "Full")) {
+            if (ImGui::Selectable("Full", !half)) options_.resolution = 1.0f;
+            if (ImGui::Selectable("Half", half)) options_.resolution = 0.5f;
+            ImGui::EndCombo();
+        }
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("Viewport pixels per screen pixel. Half draws a quarter of the pixels: on a software\n"
+                              "renderer each pixel costs CPU time the model could use.");
+        if (softwareRenderer_) {
+            ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+            ImGui::TextWrapped("Software OpenGL (%s): half resolution by default", rendererName_.substr(0, rendererName_.find(" (")).c_str());
+            ImGui::PopStyleColor();
+        }
     }
     if (!character_ || !ImGui::CollapsingHeader("Character", ImGuiTreeNodeFlags_DefaultOpen)) return;
     ImGui::TextWrapped("%s: %d joints, %d of them mapped", character_->name().c_str(), character_->mesh().jointCount(),

@@ -50,6 +50,8 @@ private:
     std::unique_ptr<CharacterView> character_;
     char characterPath_[1024] = {};
     float characterUnits_ = 100.0f;   // cm per file unit
+    std::string rendererName_;        // GL_RENDERER
+    bool softwareRenderer_ = false;    // llvmpipe, softpipe, swrast: pixels cost CPU time
 };
 
 }  // namespace momask::ui

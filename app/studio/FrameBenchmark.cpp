@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <numeric>
 
+#include <sys/resource.h>
+
 #include <nlohmann/json.hpp>
 
 #include "app/studio/ProcStatus.h"
@@ -31,6 +33,14 @@ Stats stats(std::vector<double> ms) {
     s.max = ms.back();
     s.over100 = static_cast<int>(std::count_if(ms.begin(), ms.end(), [](double v) { return v > 100.0; }));
     return s;
+}
+
+// CPU seconds of this process so far, all threads, user + system.
+double cpuSeconds() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+    return seconds(usage.ru_utime) + seconds(usage.ru_stime);
 }
 
 nlohmann::json toJson(const Stats& s) {
@@ -78,14 +88,27 @@ bool FrameBenchmark::afterFrame(ui::StudioApp& app, double frameMs) {
                 generationMs_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - generationStart_).count());
                 if (++roundsDone_ == rounds_) {
                     peakRssMb_ = procStatusMb("VmHWM");
-                    write();
-                    phase_ = Phase::Done;
-                    return false;
+                    app.playback().setPlaying(false);
+                    stillStart_ = std::chrono::steady_clock::now();
+                    stillCpuStart_ = cpuSeconds();
+                    phase_ = Phase::Still;
+                    break;
                 }
                 app.startGeneration();
                 generationStart_ = std::chrono::steady_clock::now();
             }
             break;
+        case Phase::Still: {
+            ++stillFrames_;
+            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - stillStart_).count();
+            if (wall >= kStillSeconds) {
+                stillCpuPercent_ = 100.0 * (cpuSeconds() - stillCpuStart_) / wall;
+                write();
+                phase_ = Phase::Done;
+                return false;
+            }
+            break;
+        }
         case Phase::Done:
             return false;
     }
@@ -103,7 +126,8 @@ void FrameBenchmark::write() const {
                               {"generating", toJson(gen)},
                               {"frame_time_ratio_generating_to_idle", ratio},
                               {"rss_model_loaded_mb", rssMb_},
-                              {"peak_rss_mb", peakRssMb_}};
+                              {"peak_rss_mb", peakRssMb_},
+                              {"still", {{"seconds", kStillSeconds}, {"frames", stillFrames_}, {"cpu_percent_of_one_core", stillCpuPercent_}}}};
     writeFileAtomically(output_, j.dump(2) + "\n");
     std::printf("startup to first frame   %.0f ms\n", startupMs_);
     std::printf("frame time idle          mean %.1f ms, p95 %.1f ms, max %.1f ms (%zu frames)\n", idle.mean, idle.p95, idle.max, idle.frames);
@@ -111,6 +135,7 @@ void FrameBenchmark::write() const {
                 gen.max, gen.frames, gen.over100);
     std::printf("ratio generating / idle  %.2f\n", ratio);
     std::printf("RSS with model loaded    %.0f MB (peak %.0f MB)\n", rssMb_, peakRssMb_);
+    std::printf("still (paused, no input) %.1f %% of one core, %d frames in %.0f s\n", stillCpuPercent_, stillFrames_, kStillSeconds);
     std::printf("wrote %s\n", output_.c_str());
 }
 

@@ -5,7 +5,6 @@
 #include <iterator>
 #include <optional>
 #include <sstream>
-#include <thread>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -23,6 +22,7 @@
 #include <imgui.h>
 
 #include "app/studio/FrameBenchmark.h"
+#include "app/studio/FramePacer.h"
 #include "app/studio/SoakRun.h"
 #include "render/Framebuffer.h"
 #include "ui/StudioApp.h"
@@ -195,7 +195,9 @@ int main(int argc, char** argv) {
     glfwSwapInterval(scripted ? 0 : 1);
     glfwSetDropCallback(window, [](GLFWwindow*, int count, const char** paths) {
         for (int i = 0; i < count; ++i) g_dropped.emplace_back(paths[i]);
+        momask::studio::FramePacer::noteInput();
     });
+    const momask::studio::FramePacer pacer(window);   // before ImGui's GLFW backend, which chains to its callbacks
 
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
@@ -249,9 +251,10 @@ int main(int argc, char** argv) {
         auto last = std::chrono::steady_clock::now();
         const auto start = last;
         int frames = 0;
+        glfwPollEvents();
         while (!glfwWindowShouldClose(window)) {
             const auto frameStart = std::chrono::steady_clock::now();
-            glfwPollEvents();
+            const double frameStartSeconds = glfwGetTime();
             for (const std::string& path : g_dropped) app.openBvh(path);
             g_dropped.clear();
             const auto now = std::chrono::steady_clock::now();
@@ -291,15 +294,15 @@ int main(int argc, char** argv) {
                 const auto end = std::chrono::steady_clock::now();
                 const double ms = frames == 1 ? msSinceProcessStart() : std::chrono::duration<double, std::milli>(end - frameStart).count();
                 if (!benchmark->afterFrame(app, ms)) glfwSetWindowShouldClose(window, GLFW_TRUE);
-                std::this_thread::sleep_until(frameStart + std::chrono::microseconds(16667));   // paced like a 60 Hz display
             }
-            if (soak) {
-                if (!soak->afterFrame(app)) {
-                    glfwSetWindowShouldClose(window, GLFW_TRUE);
-                    rc = std::max(rc, soak->exitCode());
-                }
-                std::this_thread::sleep_until(frameStart + std::chrono::microseconds(16667));
+            if (soak && !soak->afterFrame(app)) {
+                glfwSetWindowShouldClose(window, GLFW_TRUE);
+                rc = std::max(rc, soak->exitCode());
             }
+            // Scripts draw every frame (paced like a 60 Hz display), but the benchmark's still phase,
+            // which measures what the app costs while nothing moves.
+            const bool drawEveryFrame = (benchmark && !benchmark->still()) || soak || !opt.screenshot.empty() || opt.quitAfterFrames > 0;
+            pacer.waitForNextFrame(frameStartSeconds, {app.animating() || drawEveryFrame, ImGui::GetIO().WantTextInput});
         }
         app.saveSettings();
     }
