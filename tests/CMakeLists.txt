@@ -64,6 +64,8 @@ if(TARGET momask-studio)
     find_package(PkgConfig REQUIRED)
     pkg_check_modules(STB_TESTS REQUIRED IMPORTED_TARGET stb)
     target_link_libraries(app_tests PRIVATE PkgConfig::STB_TESTS)
+    pkg_check_modules(DBUS_TESTS REQUIRED IMPORTED_TARGET dbus-1)   # FileChooserTest's stand-in desktop portal
+    target_link_libraries(app_tests PRIVATE PkgConfig::DBUS_TESTS)
   endif()
   add_test(NAME Install.APrefixHasAWorkingCliAndApp
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install-test.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR})
