@@ -118,7 +118,7 @@ std::optional<FileDialogAnswer> FileBrowser::draw() {
     if (justOpened_) ImGui::SetKeyboardFocusHere();
     justOpened_ = false;
     const bool enter = ImGui::InputTextWithHint("##path", save ? "file name or path" : "file name or path (Enter)", field_, sizeof field_,
-                                                ImGuiInputTextFlags_EnterReturnsTrue);
+                                                ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
     ImGui::SameLine();
     const bool submitted = enter || ImGui::Button(save ? "Save" : "Open");
     ImGui::SameLine();
@@ -127,7 +127,7 @@ std::optional<FileDialogAnswer> FileBrowser::draw() {
         const std::filesystem::path before = model_->folder();
         model_->submit(field_);
         if (model_->folder() != before) setField("");   // a typed folder was entered
-        if (enter) ImGui::SetKeyboardFocusHere(-1);     // keep typing there
+        if (enter) ImGui::SetKeyboardFocusHere(-1);     // Enter let go of the field: back to it, to keep typing
     }
     if (!request.filters.empty()) {
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 16.0f);
