@@ -52,6 +52,8 @@ if(TARGET momask_model)
   # code is instantiated and optimised once per unit instead of once per file.
   target_precompile_headers(model_tests REUSE_FROM momask_model)
   set_target_properties(model_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  # Starts ranks as processes (POSIX spawn and sockets): a unit of its own.
+  set_source_files_properties(model/DataParallelTest.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endif()
 
 # The executables, driven as a user would: the CLI's exit codes and messages, the app under Xvfb.

@@ -3,12 +3,18 @@
 // momask finetune --base MODEL_DIR --data DIR --out MODEL_DIR [--replay DIR] [--evaluator DIR] [--replay-share S] [--val-share V]
 //                 [--steps N] [--minutes M] [--lr LR] [--threads T] [--resume]
 // Ctrl-C stops cleanly after the current step with a checkpoint (a second Ctrl-C kills).
+// Data-parallel: `momask train` started by torchrun's environment contract (RANK, WORLD_SIZE,
+// MASTER_ADDR, MASTER_PORT; engine/train/DataParallel.h) is one rank of a run; rank 0 prints and
+// writes, the others are silent. scripts/train-distributed.sh N starts N ranks on this machine.
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <memory>
+#include <optional>
 #include <string>
 
 #include "app/cli/Command.h"
+#include "engine/train/DataParallel.h"
 #include "engine/train/FineTune.h"
 #include "engine/train/TrainingStage.h"
 #include "engine/util/AtomicFile.h"
@@ -56,9 +62,19 @@ void run(train::Stage stage, const TrainArgs& a) {
     request.resume = a.resume;
     request.hfT5 = a.t5;
     request.cancel = &interrupted;
+    std::unique_ptr<train::DataParallel> parallel;
+    if (const std::optional<train::DistributedLaunch> launch = train::DistributedLaunch::fromEnvironment()) {
+        parallel = std::make_unique<train::DataParallel>(*launch);
+        request.parallel = parallel.get();
+        if (launch->rank > 0) request.console = nullptr;
+        std::fprintf(stderr, "rank %d of %d (local rank %d), store %s:%d, collective timeout %lld s\n", launch->rank,
+                     launch->worldSize, launch->localRank, launch->masterAddress.c_str(), launch->masterPort,
+                     static_cast<long long>(launch->timeout.count() / 1000));
+    }
     std::signal(SIGINT, onInterrupt);
     const train::StageReport report = train::runStage(stage, request);
     std::signal(SIGINT, SIG_DFL);
+    if (parallel && parallel->rank() > 0) return;
 
     const train::TrainingResult& r = report.result;
     std::printf("%s: %s at step %lld/%lld in %s (data ready in %.1f s)\n", train::stageName(stage), train::stopReasonName(r.reason),
@@ -80,10 +96,12 @@ void addStage(CLI::App* group, train::Stage stage, const std::string& descriptio
     cmd->add_option("--data", a.data, "dataset folder (the --out of `momask dataset build`) or a folder of takes")->required();
     cmd->add_option("--model", a.model, "model directory to train into (created when needed)")->required();
     cmd->add_option("--steps", a.steps, "optimiser steps in all (default: the stage's, see --config)")->check(CLI::PositiveNumber);
-    cmd->add_option("--batch", a.batch, "clips per batch")->check(CLI::PositiveNumber);
+    cmd->add_option("--batch", a.batch, "clips per batch, per rank of a data-parallel run (global batch = B x WORLD_SIZE)")
+        ->check(CLI::PositiveNumber);
     cmd->add_option("--minutes", a.minutes, "time budget: stop cleanly with a checkpoint after M minutes")->check(CLI::PositiveNumber);
     cmd->add_flag("--resume", a.resume, "continue from MODEL/training/STAGE/latest exactly where it stopped");
-    cmd->add_option("--threads", a.threads, "CPU threads for torch (default 2)")->check(CLI::PositiveNumber);
+    cmd->add_option("--threads", a.threads, "CPU threads for torch, per rank of a data-parallel run (default 2)")
+        ->check(CLI::PositiveNumber);
     cmd->add_option("--config", a.config, "JSON overrides, inline or a file, merged onto the defaults: " + sections);
     if (stage == train::Stage::Transformer)
         cmd->add_option("--t5", a.t5, "a Hugging Face T5 v1.1 folder to use frozen instead of training our text encoder")
@@ -97,6 +115,8 @@ void printScores(const char* where, const train::ModelScores& s) {
 }
 
 void runFineTune(train::FineTuneRequest request) {
+    if (train::DistributedLaunch::fromEnvironment())
+        throw Error("momask finetune runs in one process (WORLD_SIZE is set): train data-parallel with `momask train transformer`");
     request.cancel = &interrupted;
     std::signal(SIGINT, onInterrupt);
     const train::FineTuneReport report = train::fineTune(request);

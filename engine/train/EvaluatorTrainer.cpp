@@ -33,8 +33,8 @@ EvaluatorTrainer::EvaluatorTrainer(const model::EvaluatorConfig& config, model::
                     std::to_string(data.train.layout.dim()) + " dims");
 }
 
-StepLoss EvaluatorTrainer::trainStep(int64_t step, uint64_t stepSeed) {
-    const MotionBatch batch = train_.batch(step, batchSize_);
+StepLoss EvaluatorTrainer::trainStep(int64_t step, uint64_t stepSeed, const BatchShard& shard) {
+    const MotionBatch batch = shardOf(train_.batch(step, shard.globalRows(batchSize_)), shard.firstRow(batchSize_), batchSize_);
     torch::Generator generator = at::detail::createCPUGenerator(stepSeed);
     const model::EvaluatorLoss loss = evaluator_->trainingLoss(batch.features, batch.lengths, batch.captions, generator);
     return {loss.loss, {{"recon", loss.reconstruction}, {"kl", loss.kl}, {"align", loss.alignment}, {"nce", loss.contrastive}}};

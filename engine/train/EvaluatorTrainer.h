@@ -27,7 +27,7 @@ public:
     std::string stage() const override { return "evaluator"; }
     std::vector<NamedModule> modules() override { return {{"evaluator", evaluator_.ptr()}}; }
     std::vector<torch::Tensor> parameters() override { return evaluator_->parameters(); }
-    StepLoss trainStep(int64_t step, uint64_t stepSeed) override;
+    StepLoss trainStep(int64_t step, uint64_t stepSeed, const BatchShard& shard) override;
     Validation validate() override;
     nlohmann::json config() const override { return evaluator_->config().toJson(); }
 

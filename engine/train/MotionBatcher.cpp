@@ -102,6 +102,19 @@ MotionBatch MotionBatcher::batch(int64_t index, int batchSize) const {
     return out;
 }
 
+MotionBatch shardOf(const MotionBatch& batch, int64_t first, int64_t count) {
+    const int64_t rows = batch.lengths.size(0);
+    if (first < 0 || count <= 0 || first + count > rows)
+        throw Error("batcher: rows [" + std::to_string(first) + ", " + std::to_string(first + count) + ") of a batch of " +
+                    std::to_string(rows));
+    MotionBatch shard;
+    shard.features = batch.features.narrow(0, first, count);
+    shard.lengths = batch.lengths.narrow(0, first, count);
+    shard.captions.assign(batch.captions.begin() + first, batch.captions.begin() + first + count);
+    shard.clips.assign(batch.clips.begin() + first, batch.clips.begin() + first + count);
+    return shard;
+}
+
 MotionBatch joinBatches(const MotionBatch& first, const MotionBatch& second) {
     const int64_t frames = std::max(first.features.size(1), second.features.size(1));
     const auto padded = [frames](const torch::Tensor& f) {

@@ -57,6 +57,10 @@ private:
     int64_t dim_ = 0;
 };
 
+// Rows [first, first + count) of `batch` (features keep the batch's T, so a row is computed as in
+// the whole batch). Throws momask::Error when they are not all in the batch.
+MotionBatch shardOf(const MotionBatch& batch, int64_t first, int64_t count);
+
 // The rows of `first` then those of `second` (same feature width), padded with zero rows to the
 // longer T; `clips` keeps each part's indices into its own batcher's clips.
 MotionBatch joinBatches(const MotionBatch& first, const MotionBatch& second);

@@ -49,8 +49,8 @@ RootRefinerTrainer::RootRefinerTrainer(const model::RootRefinerConfig& config, c
                     std::to_string(data.train.layout.dim()) + " dims");
 }
 
-StepLoss RootRefinerTrainer::trainStep(int64_t step, uint64_t stepSeed) {
-    const MotionBatch batch = train_.batch(step, batchSize_);
+StepLoss RootRefinerTrainer::trainStep(int64_t step, uint64_t stepSeed, const BatchShard& shard) {
+    const MotionBatch batch = shardOf(train_.batch(step, shard.globalRows(batchSize_)), shard.firstRow(batchSize_), batchSize_);
     torch::Generator generator = at::detail::createCPUGenerator(stepSeed);
     const double u = torch::rand({1}, generator).item<double>();
     const torch::Tensor noisy =

@@ -57,6 +57,10 @@ struct TokenBatch {
     std::vector<std::string> captions;   // [B]
 };
 
+// Rows [first, first + count) of `batch` (tokens keep the batch's S). Throws momask::Error when
+// they are not all in the batch.
+TokenBatch shardOf(const TokenBatch& batch, int64_t first, int64_t count);
+
 class TokenCrops {
 public:
     // Throws momask::Error naming the clip when a crop cannot be captioned, and "SPLIT: no clip has

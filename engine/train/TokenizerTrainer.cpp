@@ -33,8 +33,8 @@ TokenizerTrainer::TokenizerTrainer(const model::TokenizerConfig& config, const T
       batchSize_(options.batchSize),
       validationBatches_(options.validationBatches) {}
 
-StepLoss TokenizerTrainer::trainStep(int64_t step, uint64_t) {
-    const MotionBatch batch = train_.batch(step, batchSize_);
+StepLoss TokenizerTrainer::trainStep(int64_t step, uint64_t, const BatchShard& shard) {
+    const MotionBatch batch = shardOf(train_.batch(step, shard.globalRows(batchSize_)), shard.firstRow(batchSize_), batchSize_);
     const model::TokenizerOutput out = tokenizer_->forward(batch.features, batch.lengths);
     const model::TokenizerLossTerms terms = loss_(out.reconstruction, batch.features, batch.lengths, out.commitLoss);
     StepLoss result;

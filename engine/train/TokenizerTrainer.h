@@ -32,7 +32,7 @@ public:
     std::string stage() const override { return "tokenizer"; }
     std::vector<NamedModule> modules() override { return {{"tokenizer", tokenizer_.ptr()}}; }
     std::vector<torch::Tensor> parameters() override { return tokenizer_->parameters(); }
-    StepLoss trainStep(int64_t step, uint64_t stepSeed) override;
+    StepLoss trainStep(int64_t step, uint64_t stepSeed, const BatchShard& shard) override;
     Validation validate() override;
     nlohmann::json config() const override { return tokenizer_->config().toJson(); }
 

@@ -6,8 +6,10 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 
 #include "engine/train/Checkpoint.h"
+#include "engine/train/DataParallel.h"
 #include "engine/util/Error.h"
 
 namespace momask::train {
@@ -45,6 +47,34 @@ std::string metricsText(const std::map<std::string, double>& metrics) {
         text += item;
     }
     return text;
+}
+
+std::vector<torch::Tensor> buffersOf(const std::vector<NamedModule>& modules) {
+    std::vector<torch::Tensor> buffers;
+    for (const auto& item : modules)
+        for (const torch::Tensor& b : item.second->buffers()) buffers.push_back(b);
+    return buffers;
+}
+
+// One all-reduce of every gradient and the step's scalars, averaged over the ranks: the gradients
+// are written back (an undefined one counts as zeros), the scalars returned averaged.
+std::vector<double> averageGradients(DataParallel& parallel, std::vector<torch::Tensor>& parameters,
+                                     const std::vector<double>& scalars, int64_t step) {
+    std::vector<torch::Tensor> pieces;
+    for (const torch::Tensor& p : parameters)
+        pieces.push_back(p.grad().defined() ? p.grad().reshape({-1}) : torch::zeros({p.numel()}, p.options()));
+    pieces.push_back(torch::tensor(scalars, torch::kFloat64).to(torch::kFloat32));
+    torch::Tensor flat = torch::cat(pieces);
+    parallel.average(flat, "the gradient all-reduce of step " + std::to_string(step + 1));
+    int64_t offset = 0;
+    for (torch::Tensor& p : parameters) {
+        const torch::Tensor averaged = flat.narrow(0, offset, p.numel()).view(p.sizes());
+        if (p.grad().defined()) p.mutable_grad().copy_(averaged);
+        else p.mutable_grad() = averaged.clone();
+        offset += p.numel();
+    }
+    const torch::Tensor tail = flat.narrow(0, offset, static_cast<int64_t>(scalars.size())).to(torch::kFloat64).contiguous();
+    return std::vector<double>(tail.data_ptr<double>(), tail.data_ptr<double>() + tail.numel());
 }
 
 class JsonLog {
@@ -90,6 +120,10 @@ TrainingLoop::TrainingLoop(TrainingOptions options, LoopControl control)
 
 TrainingResult TrainingLoop::run(TrainingTask& task) {
     torch::set_num_threads(options_.threads);
+    DataParallel* parallel = control_.parallel;
+    const bool lead = !parallel || parallel->rank() == 0;   // writes checkpoints, the log and progress
+    std::FILE* console = lead ? control_.console : nullptr;
+    const BatchShard shard = parallel ? BatchShard{parallel->rank(), parallel->worldSize()} : BatchShard{};
     fs::create_directories(control_.folder);
     TrainingResult result;
     result.latest = control_.folder / "latest";
@@ -124,7 +158,14 @@ TrainingResult TrainingLoop::run(TrainingTask& task) {
                     "); resume it (--resume) or delete " + control_.folder.string() + " to start over");
     }
     if (hasCheckpoint(bestFolder)) result.best = bestFolder;
-    JsonLog log(control_.folder / "log.jsonl", control_.resume);
+    std::unique_ptr<JsonLog> log = lead ? std::make_unique<JsonLog>(control_.folder / "log.jsonl", control_.resume) : nullptr;
+    const std::vector<torch::Tensor> buffers = buffersOf(modules);
+    if (parallel) {
+        std::vector<torch::Tensor> start = parameters;
+        start.insert(start.end(), buffers.begin(), buffers.end());
+        torch::NoGradGuard noGrad;
+        parallel->broadcastFromRankZero(start, "the start (rank 0's parameters to every rank)");
+    }
 
     const auto start = Clock::now();
     const int64_t firstStep = state.step;
@@ -135,7 +176,7 @@ TrainingResult TrainingLoop::run(TrainingTask& task) {
     progress.totalSteps = options_.steps;
     progress.valLoss = state.valLoss;
     progress.bestValLoss = state.bestValLoss;
-    double lossSum = 0.0, trainSeconds = 0.0;
+    double lossSum = 0.0, trainSeconds = 0.0, allReduceSeconds = 0.0;
     int64_t interval = 0;
     std::map<std::string, double> metricSums;
 
@@ -147,22 +188,23 @@ TrainingResult TrainingLoop::run(TrainingTask& task) {
         progress.etaSeconds = rate > 0 ? std::min(static_cast<double>(options_.steps - step) / rate,
                                                   std::max(budget - progress.elapsedSeconds, 0.0))
                                        : NAN;
-        if (control_.console) std::fprintf(control_.console, "%s\n", progressLine(progress).c_str());
-        if (control_.onProgress) control_.onProgress(progress);
+        if (console) std::fprintf(console, "%s\n", progressLine(progress).c_str());
+        if (lead && control_.onProgress) control_.onProgress(progress);
     };
     const auto snapshot = [&] {
         progress.loss = lossSum / static_cast<double>(interval);
         progress.stepsPerSecond = trainSeconds > 0 ? static_cast<double>(interval) / trainSeconds : 0.0;
         progress.metrics.clear();
         for (const auto& [name, sum] : metricSums) progress.metrics[name] = sum / static_cast<double>(interval);
+        if (parallel) progress.metrics["allreduce_ms"] = 1000.0 * allReduceSeconds / static_cast<double>(interval);
         nlohmann::json record = {{"step", step},
                                  {"lr", progress.learningRate},
                                  {"loss", progress.loss},
                                  {"steps_per_second", progress.stepsPerSecond},
                                  {"elapsed_seconds", priorSeconds + secondsSince(start)}};
         for (const auto& [name, value] : progress.metrics) record[name] = value;
-        log.write(record);
-        lossSum = trainSeconds = 0.0;
+        if (log) log->write(record);
+        lossSum = trainSeconds = allReduceSeconds = 0.0;
         interval = 0;
         metricSums.clear();
         publish();
@@ -182,60 +224,83 @@ TrainingResult TrainingLoop::run(TrainingTask& task) {
         if (improved) state.bestValLoss = validation.loss;
         state.elapsedSeconds = priorSeconds + secondsSince(start);
         if (improved) {
-            saveCheckpoint(bestFolder, modules, nullptr, state);
+            if (lead) saveCheckpoint(bestFolder, modules, nullptr, state);
             result.best = bestFolder;
         }
-        saveCheckpoint(result.latest, modules, &optimizer, state);
+        if (lead) saveCheckpoint(result.latest, modules, &optimizer, state);
         checkpointStep = step;
 
         nlohmann::json record = {{"step", step}, {"val_loss", number(validation.loss)}};
         for (const auto& [name, value] : validation.metrics) record["val_" + name] = value;
-        log.write(record);
+        if (log) log->write(record);
         progress.valLoss = validation.loss;
         progress.bestValLoss = state.bestValLoss;
         progress.valMetrics = validation.metrics;
         publish();
-        if (control_.console)
-            std::fprintf(control_.console, "  validation%s%s\n", metricsText(validation.metrics).c_str(),
+        if (console)
+            std::fprintf(console, "  validation%s%s\n", metricsText(validation.metrics).c_str(),
                          improved ? "  (best so far, saved)" : "");
     };
 
+    const auto stopWanted = [&]() -> std::optional<StopReason> {
+        if (control_.cancel && control_.cancel->load()) return StopReason::Cancelled;
+        if (secondsSince(start) >= budget) return StopReason::TimeBudget;
+        return std::nullopt;
+    };
     result.reason = StopReason::Completed;
-    while (step < options_.steps) {
-        if (control_.cancel && control_.cancel->load()) {
-            result.reason = StopReason::Cancelled;
-            break;
-        }
-        if (secondsSince(start) >= budget) {
-            result.reason = StopReason::TimeBudget;
-            break;
+    bool stopping = false;
+    while (step < options_.steps && !stopping) {
+        if (!parallel) {
+            if (const std::optional<StopReason> reason = stopWanted()) {
+                result.reason = *reason;
+                break;
+            }
         }
         const auto stepStart = Clock::now();
         progress.learningRate = learningRateAt(options_, step);
         for (auto& group : optimizer.param_groups())
             static_cast<torch::optim::AdamWOptions&>(group.options()).lr(progress.learningRate);
-        const uint64_t seed = stepSeed(options_.seed, step);
+        const uint64_t seed = shard.ranks == 1 ? stepSeed(options_.seed, step) : stepSeed(stepSeed(options_.seed, step), shard.rank);
         torch::manual_seed(seed);
         setTraining(modules, true);
         optimizer.zero_grad();
-        const StepLoss loss = task.trainStep(step, seed);
-        const double value = loss.loss.item<double>();
+        const StepLoss loss = task.trainStep(step, seed, shard);
+        double value = loss.loss.item<double>();
+        std::map<std::string, double> metrics = loss.metrics;
+        if (std::isfinite(value)) loss.loss.backward();
+        if (parallel) {
+            // [loss, cancelled, time budget spent, metrics in name order]: averaged, a flag is > 0 when any rank raised it.
+            const std::optional<StopReason> reason = stopWanted();
+            std::vector<double> scalars = {value, reason == StopReason::Cancelled ? 1.0 : 0.0, reason == StopReason::TimeBudget ? 1.0 : 0.0};
+            for (const auto& [name, metric] : metrics) scalars.push_back(metric);
+            const auto reduceStart = Clock::now();
+            const std::vector<double> averaged = averageGradients(*parallel, parameters, scalars, step);
+            allReduceSeconds += secondsSince(reduceStart);
+            value = averaged[0];
+            if (averaged[1] > 0 || averaged[2] > 0) {
+                stopping = true;
+                result.reason = averaged[1] > 0 ? StopReason::Cancelled : StopReason::TimeBudget;
+            }
+            size_t i = 3;
+            for (auto& item : metrics) item.second = averaged[i++];
+        }
         if (!std::isfinite(value))
             throw Error(state.stage + " training diverged at step " + std::to_string(step + 1) + " (loss " + std::to_string(value) +
                         "); lower training.learning_rate or resume from " + result.latest.string());
-        loss.loss.backward();
         if (options_.gradientClip > 0) torch::nn::utils::clip_grad_norm_(parameters, options_.gradientClip);
         optimizer.step();
+        if (parallel && !buffers.empty()) parallel->broadcastFromRankZero(buffers, "the buffers of step " + std::to_string(step + 1));
         ++step;
         trainSeconds += secondsSince(stepStart);
         lossSum += value;
         ++interval;
-        for (const auto& [name, metric] : loss.metrics) metricSums[name] += metric;
+        for (const auto& [name, metric] : metrics) metricSums[name] += metric;
         if (step % options_.logEvery == 0 || step == options_.steps) snapshot();
         if (step % options_.validateEvery == 0 || step == options_.steps) validateAndSave();
     }
     if (interval > 0) snapshot();
     if (step != checkpointStep) validateAndSave();
+    if (parallel) parallel->barrier("the end (rank 0 writes the final checkpoint)");
 
     result.step = step;
     result.valLoss = state.valLoss;

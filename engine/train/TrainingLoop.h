@@ -14,6 +14,22 @@
 //   latest/, best/   checkpoints (Checkpoint.h)
 //   log.jsonl        one object per snapshot: {"step", "lr", "loss", "steps_per_second",
 //                    "elapsed_seconds", metrics...} and per validation {"step", "val_loss", "val_*"...}
+// Data-parallel (LoopControl::parallel, DataParallel.h): every rank runs this loop on its shard of
+// each step's batch (BatchShard.h: the global batch is parallel->worldSize() * batchSize rows, drawn
+// as a one-process run with that batch size draws it); rank r's step seed is stepSeed(stepSeed(seed,
+// step), r). Before the first step every parameter and buffer is set to rank 0's (also after a
+// resume); after each backward one flat all-reduce averages the gradients, the loss and the metrics
+// (so clipping, the optimiser step and the reported loss are the global batch's and the same on
+// every rank), and the buffers (e.g. the quantizer's codebook statistics) are set to rank 0's again
+// after the optimiser step. Every rank validates (the same model on the same fixed batches: the same
+// numbers, no idle ranks); rank 0 alone writes checkpoints, log.jsonl, progress lines and callbacks,
+// and the others wait for its final checkpoint at a barrier. The cancel flag and the time budget are
+// combined over the ranks in the step's all-reduce, so every rank stops after the same step (one step
+// later than a one-process run would). The log gains "allreduce_ms" (the gradient all-reduce's
+// mean time per step). The learning rate depends on the step only, so a run with the same global
+// batch follows the same schedule at any world size, and resumes at any world size; resuming needs
+// the folder (the same path) on every rank.
+//
 // Resume: continues from latest/ exactly (same batches and random draws as an uninterrupted run);
 // the checkpoint's task config must equal the task's. Starting without resume where latest/
 // exists is refused, so that a finished or interrupted run is never overwritten by accident.
@@ -29,6 +45,7 @@
 namespace momask::train {
 
 class TrainingTask;   // TrainingTask.h (torch)
+class DataParallel;   // DataParallel.h (c10d)
 
 struct LoopControl {
     std::filesystem::path folder;                         // checkpoints and log (created if needed)
@@ -36,6 +53,7 @@ struct LoopControl {
     const std::atomic<bool>* cancel = nullptr;            // raised by another thread: stop after this step
     std::function<void(const TrainingProgress&)> onProgress;   // called on the training thread
     std::FILE* console = stderr;                          // progress lines; nullptr: silent
+    DataParallel* parallel = nullptr;                     // null: this process alone
 };
 
 enum class StopReason { Completed, TimeBudget, Cancelled };

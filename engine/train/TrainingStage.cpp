@@ -18,6 +18,7 @@
 #include "engine/model/TensorIO.h"
 #include "engine/model/TextTokenizer.h"
 #include "engine/train/Checkpoint.h"
+#include "engine/train/DataParallel.h"
 #include "engine/train/EvaluatorTrainer.h"
 #include "engine/train/FeatureClips.h"
 #include "engine/train/RootRefinerTrainer.h"
@@ -33,6 +34,12 @@ using nlohmann::json;
 namespace {
 
 constexpr int kDefaultTextVocabulary = 1000;
+// How long a rank of a data-parallel run waits for the one before it to prepare (a first build of
+// a large dataset's cache included).
+constexpr std::chrono::seconds kPreparationLimit{4 * 3600};
+
+// Whether this process writes the model directory: the only one, or rank 0 of a data-parallel run.
+bool leads(const StageRequest& request) { return !request.parallel || request.parallel->rank() == 0; }
 
 void note(std::FILE* console, const char* format, ...) __attribute__((format(printf, 2, 3)));
 void note(std::FILE* console, const char* format, ...) {
@@ -155,13 +162,19 @@ StageReport trainAndRecord(Stage stage, const StageRequest& request, const model
          static_cast<long long>(report.droppedClips), p.options.minFrames, static_cast<long long>(p.options.steps),
          p.options.batchSize);
 
+    if (request.parallel) {
+        request.parallel->announce("preparation");
+        request.parallel->awaitRank(request.parallel->worldSize() - 1, "preparation", kPreparationLimit);
+    }
     LoopControl control;
     control.folder = request.model / "training" / stageName(stage);
     control.resume = request.resume;
     control.cancel = request.cancel;
     control.onProgress = request.onProgress;
     control.console = request.console;
+    control.parallel = request.parallel;
     report.result = TrainingLoop(p.options, control).run(task);
+    if (!leads(request)) return report;
 
     const fs::path chosen = report.result.best.empty() ? report.result.latest : report.result.best;
     loadCheckpoint(chosen, task.modules(), nullptr);
@@ -278,6 +291,7 @@ StageReport tokenizerStage(const StageRequest& request, const model::ModelDirect
 
     TokenizerTrainer trainer(config, p.data, *p.codec, p.options);
     StageReport report = trainAndRecord(Stage::Tokenizer, request, dir, p, trainer, trainer.batcher());
+    if (!leads(request)) return report;
     trainer.tokenizer()->save(dir.file(model::ModelPart::MotionTokenizer));
     dir.setSection("tokenizer", config.toJson());
     written.push_back(dir.file(model::ModelPart::MotionTokenizer));
@@ -312,7 +326,7 @@ StageReport transformerStage(const StageRequest& request, const model::ModelDire
              largestShares(*trainCrops).c_str());
         // The caption vocabulary of a fresh run: trained on the crops' captions when the model has
         // none, or anew when --config has a "text_tokenizer" section.
-        if (request.hfT5.empty() && !p.checkpoint &&
+        if (leads(request) && request.hfT5.empty() && !p.checkpoint &&
             (!dir.has(model::ModelPart::TextTokenizer) || request.overrides.contains("text_tokenizer")))
             trainTextTokenizer(request, dir, vocabularyCorpus(*trainCrops));
     }
@@ -348,6 +362,7 @@ StageReport transformerStage(const StageRequest& request, const model::ModelDire
                                {trainCrops.get(), valCrops.get()});
     if (fromModel) model::loadModule(*trainer.transformer(), dir.file(model::ModelPart::Transformer));
     StageReport report = trainAndRecord(Stage::Transformer, request, dir, p, trainer, trainer.batcher());
+    if (!leads(request)) return report;
     model::saveModule(*trainer.transformer(), dir.file(model::ModelPart::Transformer),
                       {{"config", model::toJson(config).dump()}});
     trainer.textEncoder()->save(dir.path());
@@ -368,6 +383,7 @@ StageReport refinerStage(const StageRequest& request, const model::ModelDirector
 
     RootRefinerTrainer trainer(config, p.data, p.options);
     StageReport report = trainAndRecord(Stage::Refiner, request, dir, p, trainer, trainer.batcher());
+    if (!leads(request)) return report;
     trainer.refiner()->save(dir.file(model::ModelPart::Refiner));
     dir.setSection("refiner", config.toJson());
     report.written = {dir.file(model::ModelPart::Refiner)};
@@ -390,6 +406,7 @@ StageReport evaluatorStage(const StageRequest& request, const model::ModelDirect
 
     EvaluatorTrainer trainer(config, tokenizer, p.data, p.options);
     StageReport report = trainAndRecord(Stage::Evaluator, request, dir, p, trainer, trainer.batcher());
+    if (!leads(request)) return report;
     trainer.evaluator()->save(dir.path());
     dir.setSection("evaluator", config.toJson());
     written.push_back(dir.file(model::ModelPart::Evaluator));
@@ -457,6 +474,8 @@ StageReport runStage(Stage stage, const StageRequest& given) {
     StageRequest request = given;
     if (request.overrides.is_null()) request.overrides = json::object();   // no overrides
     const model::ModelDirectory dir(request.model);
+    if (request.parallel && request.parallel->rank() > 0)
+        request.parallel->awaitRank(request.parallel->rank() - 1, "preparation", kPreparationLimit);
     // A model directory this run creates is removed again when the run fails before its first
     // checkpoint (bad overrides, missing data or parts): nothing half-made is left to confuse the
     // rerun. Once a checkpoint exists it stays, for --resume.

@@ -73,6 +73,11 @@ struct StageRequest {
     const std::atomic<bool>* cancel = nullptr;
     std::function<void(const TrainingProgress&)> onProgress;
     std::FILE* console = stderr;   // notes and progress lines; nullptr: silent
+    // Data-parallel training (TrainingLoop.h, DataParallel.h): rank r prepares after rank r - 1 (so
+    // that rank 0 alone builds the dataset cache, stats and caption tokenizer, which the others then
+    // read), every rank waits for the last one before the first step, and ranks other than 0 write
+    // nothing into the model directory after training (rank 0 exports). null: one process.
+    DataParallel* parallel = nullptr;
 };
 
 struct StageReport {
@@ -92,7 +97,8 @@ struct StageReport {
 data::Dataset loadStageDataset(const std::filesystem::path& path, const std::filesystem::path& cacheDir, std::FILE* console);
 
 // Throws momask::Error for user errors (missing inputs, bad overrides, a checkpoint that does not
-// match); the message names the file or field.
+// match); the message names the file or field. A rank other than 0 returns the result of its loop;
+// its `written` is empty.
 StageReport runStage(Stage stage, const StageRequest& request);
 
 // caption_words.txt (CaptionVocabulary.h) for a model whose transformer was trained before the

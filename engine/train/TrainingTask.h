@@ -11,6 +11,8 @@
 #include <nlohmann/json.hpp>
 #include <torch/torch.h>
 
+#include "engine/train/BatchShard.h"
+
 namespace momask::train {
 
 struct StepLoss {
@@ -36,10 +38,12 @@ public:
     virtual std::vector<NamedModule> modules() = 0;
     // The parameters the optimiser updates, always in the same order (optimiser state is saved by index).
     virtual std::vector<torch::Tensor> parameters() = 0;
-    // The loss of 0-based step `step`. Every random draw must come from `stepSeed` (the loop has
-    // already seeded torch's global generator with it, for dropout) and the batch from `step`,
-    // so that a resumed run repeats an uninterrupted one exactly.
-    virtual StepLoss trainStep(int64_t step, uint64_t stepSeed) = 0;
+    // The loss of 0-based step `step` over `shard`'s rows of the step's batch (BatchShard.h; the
+    // loss is the mean over those rows, as the loop averages the ranks' gradients). Every random
+    // draw must come from `stepSeed` (the loop has already seeded torch's global generator with it,
+    // for dropout; each rank of a data-parallel run gets its own) and the batch from `step`, so that
+    // a resumed run repeats an uninterrupted one exactly.
+    virtual StepLoss trainStep(int64_t step, uint64_t stepSeed, const BatchShard& shard) = 0;
     // A deterministic pass over fixed validation batches, without gradients (modules in eval()).
     virtual Validation validate() = 0;
     // Model hyper-parameters; a checkpoint resumed must have been written with the same.

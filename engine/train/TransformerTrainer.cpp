@@ -93,12 +93,15 @@ TokenBatch TransformerTrainer::validationBatch(int index) {
     return crops_.val ? crops_.val->batch(index, batchSize_) : tokensOf(val_.batch(index, batchSize_));
 }
 
-StepLoss TransformerTrainer::trainStep(int64_t step, uint64_t stepSeed) {
+StepLoss TransformerTrainer::trainStep(int64_t step, uint64_t stepSeed, const BatchShard& shard) {
     torch::Generator generator = at::detail::createCPUGenerator(stepSeed);
+    const auto rows = [&](auto&& global, int perRank) { return shardOf(global, shard.firstRow(perRank), perRank); };
+    const int trainRows = batchSize_ - replayRows_;
     const TokenBatch batch =
-        crops_.train ? crops_.train->batch(step, batchSize_)
-        : replay_    ? tokensOf(joinBatches(train_.batch(step, batchSize_ - replayRows_), replay_->batch(step, replayRows_)))
-                     : tokensOf(train_.batch(step, batchSize_));
+        crops_.train ? rows(crops_.train->batch(step, shard.globalRows(batchSize_)), batchSize_)
+        : replay_    ? tokensOf(joinBatches(rows(train_.batch(step, shard.globalRows(trainRows)), trainRows),
+                                            rows(replay_->batch(step, shard.globalRows(replayRows_)), replayRows_)))
+                     : tokensOf(rows(train_.batch(step, shard.globalRows(batchSize_)), batchSize_));
     const model::TrainingLoss loss = lossOf(batch, generator);
     return {loss.loss, {{"accuracy", loss.accuracy}}};
 }

@@ -61,7 +61,7 @@ public:
     // "transformer", plus "text_encoder" when it is trained (a frozen one is not checkpointed).
     std::vector<NamedModule> modules() override;
     std::vector<torch::Tensor> parameters() override;
-    StepLoss trainStep(int64_t step, uint64_t stepSeed) override;
+    StepLoss trainStep(int64_t step, uint64_t stepSeed, const BatchShard& shard) override;
     Validation validate() override;
     // {"transformer": ..., "text_encoder": ...}
     nlohmann::json config() const override;

@@ -26,7 +26,7 @@ public:
     std::string stage() const override { return "toy"; }
     std::vector<NamedModule> modules() override { return {{"net", net_.ptr()}}; }
     std::vector<torch::Tensor> parameters() override { return net_->parameters(); }
-    StepLoss trainStep(int64_t, uint64_t stepSeed) override {
+    StepLoss trainStep(int64_t, uint64_t stepSeed, const BatchShard&) override {
         torch::Generator g = at::detail::createCPUGenerator(stepSeed);
         const torch::Tensor x = torch::randn({32, width_}, g);
         const torch::Tensor y = target(x) + 0.01 * torch::randn({32, 1}, g);
