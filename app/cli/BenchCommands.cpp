@@ -17,6 +17,7 @@
 #include "engine/data/Clip.h"
 #include "engine/data/DatasetBuilder.h"
 #include "engine/features/FeatureCodec.h"
+#include "engine/generate/DecodingLevers.h"
 #include "engine/generate/GenerationFlops.h"
 #include "engine/generate/Generator.h"
 #include "engine/generate/RandomModel.h"
@@ -91,7 +92,7 @@ void benchBvh(const std::vector<std::string>& files, int repeats) {
 
 struct GenerateBenchArgs {
     std::string model, skeleton, config;
-    bool random = false;
+    bool random = false, levers = false;
     int threads = 2, steps = 16, batch = 8, repeats = 3, textTokens = 0;
     double guidance = 4.0, seconds = 10.0;
 };
@@ -195,6 +196,35 @@ void printRow(const char* name, double ms1, double flops1, double msB, double fl
                 flopsB / batch / 1e9, flopsB / batch / rate * 1e3);
 }
 
+// Each saving of the decoding loop undone on its own (DecodingLevers.h), for one clip.
+void printLevers(model::MotionModel& loaded, const GenerateBenchArgs& a, int latentLength) {
+    if (a.guidance == 1.0) throw Error("--levers: needs guidance != 1 (the levers are about the guided loop)");
+    const std::string prompt = benchPrompt(loaded.textEncoder()->tokenizer(), 0, a.textTokens);
+    model::TextFeatures text;
+    {
+        torch::NoGradGuard noGrad;
+        text = loaded.textEncoder()->encode({prompt});
+    }
+    generate::DecodingLeverShape shape;
+    shape.latentLength = latentLength;
+    shape.steps = a.steps;
+    shape.guidanceScale = a.guidance;
+    shape.repeats = a.repeats;
+    const generate::DecodingLeverTimes t = generate::timeDecodingLevers(loaded.transformer(), text.features, text.padding, shape);
+    std::printf("\nlevers: one clip, %d guided steps of logits + top-k (sampling left out), %lld text tokens, best of %d\n",
+                a.steps, static_cast<long long>(text.features.size(1)), a.repeats);
+    std::printf("%-46s %10s %9s\n", "variant", "ms", "x ours");
+    const auto row = [&](const char* name, double ms) { std::printf("%-46s %10.1f %9.2f\n", name, ms, ms / t.ours); };
+    row("ours", t.ours);
+    row("text keys/values at every step", t.textEveryStep);
+    row("every slot of the layout (no length cut)", t.paddedSlots);
+    row("conditional and unconditional in two forwards", t.separateBranches);
+    row("top-k by a full sort", t.fullSort);
+    row("text padded to 120 tokens", t.paddedText);
+    row("NoGradGuard instead of InferenceMode", t.gradMode);
+    row("all of these undone", t.allUndone);
+}
+
 // Latency of one clip and per clip in a batch, by stage, beside the compute floor FLOPs / matmul rate.
 void benchGenerate(const GenerateBenchArgs& a) {
     warnIfReferenceBlas();
@@ -251,6 +281,7 @@ void benchGenerate(const GenerateBenchArgs& a) {
     printRow("total", t1.totalMs(), one.flops.total(), tb.totalMs(), batch.flops.total(), a.batch, rate);
     const double floor1 = one.flops.total() / rate * 1e3, floorB = batch.flops.total() / a.batch / rate * 1e3;
     std::printf("%-18s %10.1fx %31.1fx\n", "latency / floor", t1.totalMs() / floor1, tb.totalMs() / a.batch / floorB);
+    if (a.levers) printLevers(*loaded, a, frames / loaded->tokenizer()->config().downFactor());
 }
 
 }  // namespace
@@ -293,6 +324,7 @@ void addBenchCommands(CLI::App& app) {
     gen->add_option("--batch", g.batch, "clips in the batch run")->check(CLI::Range(1, 64));
     gen->add_option("--threads", g.threads, "CPU threads")->check(CLI::PositiveNumber);
     gen->add_option("--repeats", g.repeats, "timed runs of each case (the fastest is shown)")->check(CLI::Range(1, 100));
+    gen->add_flag("--levers", g.levers, "also time one clip's decoding steps with each saving undone on its own (DecodingLevers.h)");
     gen->callback([] { benchGenerate(g); });
 }
 

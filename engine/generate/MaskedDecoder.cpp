@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "engine/model/EvalModeScope.h"
 #include "engine/model/MaskingSchedule.h"
 #include "engine/model/SlotMask.h"
 #include "engine/util/Error.h"
@@ -14,21 +15,6 @@ namespace {
 
 // Score of a slot that must never be re-masked (fixed, kept or PAD); confidences are <= 1.
 constexpr double kFixedScore = 1e5;
-
-// Puts the module in eval mode for the lifetime of this object, then restores its training flag.
-class EvalModeScope {
-public:
-    explicit EvalModeScope(torch::nn::Module& module) : module_(module), wasTraining_(module.is_training()) {
-        module_.eval();
-    }
-    ~EvalModeScope() { module_.train(wasTraining_); }
-    EvalModeScope(const EvalModeScope&) = delete;
-    EvalModeScope& operator=(const EvalModeScope&) = delete;
-
-private:
-    torch::nn::Module& module_;
-    bool wasTraining_;
-};
 
 // Gumbel(0, 1) noise of the given shape: -log(-log(u)), logs clamped at 1e-20 (spec §6).
 torch::Tensor gumbelNoise(torch::IntArrayRef shape, torch::Generator& generator) {
@@ -76,7 +62,7 @@ DecodeResult MaskedDecoder::decode(const DecodeRequest& request, const ProgressC
     const int64_t codebook = config.codebookSize;
     const int64_t slots = layout.totalSlots();
 
-    EvalModeScope evalMode(*model_);
+    model::EvalModeScope evalMode(*model_);
     DecodeResult result;
     {
         torch::InferenceMode inference;

@@ -16,12 +16,12 @@ namespace {
 
 // The trainer dataset's train clips (96 frames) as if their captions had been drafted from labels:
 // three walks and a wave, plus the 20-frame clip, which is too short for any crop.
-struct Fixture {
+struct CropsFixture {
     test::TrainerData t = test::trainerData(96);
     model::MotionTokenizer tokenizer{test::tinyTrainerTokenizer()};
     FeatureClips labelled;
 
-    Fixture() {
+    CropsFixture() {
         tokenizer->eval();
         labelled = t.data.train;
         for (FeatureClip& c : labelled.clips) {
@@ -41,7 +41,7 @@ struct Fixture {
 };
 
 TEST(TokenCrops, DraftsLongAndShortCaptionsPerCropAndEncodesItsTokensOnce) {
-    Fixture f;
+    CropsFixture f;
     const TokenCrops crops(f.labelled, f.t.data.stats, *f.t.codec, f.tokenizer, f.options(3));
     EXPECT_EQ(crops.size(), 4 * 3);
     EXPECT_EQ(crops.droppedClips(), 1);
@@ -75,7 +75,7 @@ TEST(TokenCrops, DraftsLongAndShortCaptionsPerCropAndEncodesItsTokensOnce) {
 }
 
 TEST(TokenCrops, ClipsWithHumanCaptionsKeepTheirOwnCaptionsAndLength) {
-    Fixture f;
+    CropsFixture f;
     const TokenCrops crops(f.t.data.train, f.t.data.stats, *f.t.codec, f.tokenizer, f.options(3));
     EXPECT_EQ(crops.size(), 4);
     std::vector<std::string> own;
@@ -87,7 +87,7 @@ TEST(TokenCrops, ClipsWithHumanCaptionsKeepTheirOwnCaptionsAndLength) {
 }
 
 TEST(TokenCrops, DrawsAreBalancedByContent) {
-    Fixture f;
+    CropsFixture f;
     TokenCropOptions o = f.options(2);
     const TokenCrops balanced(f.labelled, f.t.data.stats, *f.t.codec, f.tokenizer, o);
     // Six walk crops and two wave crops, weights 6^-0.5 and 2^-0.5.
@@ -106,7 +106,7 @@ double longShare(const TokenCrops& crops, int64_t count) {
 }
 
 TEST(TokenCrops, LengthBucketsGroupCropsOfSimilarLengthWithoutChangingTheDraws) {
-    Fixture f;
+    CropsFixture f;
     TokenCropOptions o = f.options(3);
     const TokenCrops plain(f.labelled, f.t.data.stats, *f.t.codec, f.tokenizer, o);
     o.lengthBuckets = 2;
@@ -121,7 +121,7 @@ TEST(TokenCrops, LengthBucketsGroupCropsOfSimilarLengthWithoutChangingTheDraws) 
 }
 
 TEST(TokenCrops, IrrelevantDetailGoesIntoDraftedCaptionsOnly) {
-    Fixture f;
+    CropsFixture f;
     TokenCropOptions o = f.options(1);
     o.detailShare = 1.0;
     const TokenCrops crops(f.labelled, f.t.data.stats, *f.t.codec, f.tokenizer, o);
@@ -134,7 +134,7 @@ TEST(TokenCrops, IrrelevantDetailGoesIntoDraftedCaptionsOnly) {
 }
 
 TEST(TokenCrops, NothingLongEnoughIsAnError) {
-    Fixture f;
+    CropsFixture f;
     FeatureClips shortOnly = f.labelled;
     shortOnly.clips.erase(std::remove_if(shortOnly.clips.begin(), shortOnly.clips.end(),
                                          [](const FeatureClip& c) { return c.rows.size(0) >= 48; }),
