@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <fcntl.h>
+#include <poll.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -73,7 +74,7 @@ std::vector<std::string> CommandFileChooser::arguments(Program program, const Fi
     return args;
 }
 
-CommandFileChooser::CommandFileChooser(Program program, const FileDialogRequest& request) {
+CommandFileChooser::CommandFileChooser(Program program, const FileDialogRequest& request, std::function<void()> wake) {
     const std::string exe = find(program);
     if (exe.empty()) {
         answer_ = {FileDialogAnswer::Status::Unavailable, {}, std::string(programName(program)) + " is not on PATH"};
@@ -102,9 +103,25 @@ CommandFileChooser::CommandFileChooser(Program program, const FileDialogRequest&
     }
     out_ = pipeFds[0];
     ::fcntl(out_, F_SETFL, ::fcntl(out_, F_GETFL) | O_NONBLOCK);
+    if (wake) watcher_ = std::thread([this, w = std::move(wake)] { watch(w); });
+}
+
+// Waits (100 ms at a time, to notice stop_) for the child's end of the pipe to close, then wakes
+// the UI. Reads nothing: poll() on the UI thread does.
+void CommandFileChooser::watch(std::function<void()> wake) {
+    pollfd p{out_, 0, 0};   // POLLHUP is reported without being asked for
+    while (!stop_) {
+        p.revents = 0;
+        if (::poll(&p, 1, 100) > 0 && (p.revents & (POLLHUP | POLLERR | POLLNVAL))) {
+            wake();
+            return;
+        }
+    }
 }
 
 CommandFileChooser::~CommandFileChooser() {
+    stop_ = true;
+    if (watcher_.joinable()) watcher_.join();
     if (pid_ > 0) {
         ::kill(pid_, SIGTERM);
         ::waitpid(pid_, nullptr, 0);

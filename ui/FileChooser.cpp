@@ -49,14 +49,14 @@ void FileChooser::startNext() {
         const FileChooserKind kind = current();
         if (kind == FileChooserKind::Portal) {
             if (PortalFileChooser::sessionBusConfigured()) {
-                portal_ = std::make_unique<PortalFileChooser>(*request_);
+                portal_ = std::make_unique<PortalFileChooser>(*request_, wake_);
                 return;
             }
             skipped_.push_back("portal: no D-Bus session bus");
         } else if (kind == FileChooserKind::Zenity || kind == FileChooserKind::Kdialog) {
             const auto program = kind == FileChooserKind::Zenity ? CommandFileChooser::Program::Zenity : CommandFileChooser::Program::Kdialog;
             if (!CommandFileChooser::find(program).empty()) {
-                command_ = std::make_unique<CommandFileChooser>(program, *request_);
+                command_ = std::make_unique<CommandFileChooser>(program, *request_, wake_);
                 return;
             }
             skipped_.push_back(std::string(name(kind)) + ": not on PATH");

@@ -6,6 +6,7 @@
 // opens at once. MOMASK_FILE_DIALOG=portal|zenity|kdialog|inapp forces one (the in-app browser
 // still opens when the forced one is unavailable); tests force inapp. Never blocks the UI thread:
 // the portal runs on a worker thread, zenity/kdialog as child processes, and poll() only looks.
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -27,6 +28,9 @@ public:
     static const char* name(FileChooserKind kind);   // "portal", "zenity", "kdialog", "in-app"
 
     explicit FileChooser(std::vector<FileChooserKind> order);
+    // Called from another thread when a native chooser's answer arrives (main: glfwPostEmptyEvent,
+    // which ends the UI loop's wait for events).
+    void setWake(std::function<void()> wake) { wake_ = std::move(wake); }
 
     // Opens a dialog; false when one is already open. `places`: the in-app browser's side list.
     bool open(FileDialogRequest request, std::vector<FileBrowserModel::Place> places);
@@ -51,6 +55,7 @@ private:
     std::unique_ptr<CommandFileChooser> command_;
     FileBrowser browser_;
     std::vector<std::string> skipped_;
+    std::function<void()> wake_;
 };
 
 }  // namespace momask::ui

@@ -157,7 +157,8 @@ std::string PortalFileChooser::pathOfUri(const std::string& uri) {
     return path;
 }
 
-PortalFileChooser::PortalFileChooser(FileDialogRequest request) : worker_([this, r = std::move(request)] { run(r); }) {}
+PortalFileChooser::PortalFileChooser(FileDialogRequest request, std::function<void()> wake)
+    : wake_(std::move(wake)), worker_([this, r = std::move(request)] { run(r); }) {}
 
 PortalFileChooser::~PortalFileChooser() {
     stop_ = true;
@@ -170,8 +171,11 @@ FileDialogAnswer PortalFileChooser::poll() {
 }
 
 void PortalFileChooser::answer(FileDialogAnswer a) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    answer_ = std::move(a);
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        answer_ = std::move(a);
+    }
+    if (wake_) wake_();
 }
 
 void PortalFileChooser::run(const FileDialogRequest& request) {

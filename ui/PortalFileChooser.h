@@ -5,6 +5,7 @@
 // connection; the UI thread only polls the answer. Destroying the chooser while the dialog is open
 // closes it (Request.Close) and joins the worker.
 #include <atomic>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -22,7 +23,9 @@ public:
     // "file:///a%20b/c.bvh" -> "/a b/c.bvh"; empty for a URI that is not a local file.
     static std::string pathOfUri(const std::string& uri);
 
-    explicit PortalFileChooser(FileDialogRequest request);   // starts the worker
+    // Starts the worker; it calls `wake` (from its thread) once the answer is there, so that a UI
+    // loop sleeping until the next event can be woken (glfwPostEmptyEvent).
+    explicit PortalFileChooser(FileDialogRequest request, std::function<void()> wake = {});
     ~PortalFileChooser();
     PortalFileChooser(const PortalFileChooser&) = delete;
     PortalFileChooser& operator=(const PortalFileChooser&) = delete;
@@ -35,6 +38,7 @@ private:
     void run(const FileDialogRequest& request);
     void answer(FileDialogAnswer a);
 
+    std::function<void()> wake_;
     std::atomic<bool> stop_{false};
     std::mutex mutex_;
     FileDialogAnswer answer_;

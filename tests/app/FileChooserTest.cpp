@@ -87,12 +87,15 @@ TEST(CommandFileChooser, ZenityAnswersThroughItsOutputWithoutBlocking) {
     ASSERT_EQ(CommandFileChooser::find(CommandFileChooser::Program::Zenity), (dir / "bin" / "zenity").string());
 
     const auto start = std::chrono::steady_clock::now();
-    CommandFileChooser chooser(CommandFileChooser::Program::Zenity, bvhRequest(FileDialogMode::Open, dir));
+    std::atomic<int> wakes{0};
+    CommandFileChooser chooser(CommandFileChooser::Program::Zenity, bvhRequest(FileDialogMode::Open, dir), [&] { ++wakes; });
     EXPECT_EQ(chooser.poll().status, Status::Pending);
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 0.25) << "poll() must not wait for the dialog";
     const FileDialogAnswer a = waitFor(chooser);
     ASSERT_EQ(a.status, Status::Chosen) << a.reason;
     EXPECT_EQ(a.file, dir / "chosen file.bvh");
+    for (int i = 0; i < 100 && wakes == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    EXPECT_EQ(wakes, 1) << "the UI loop is woken once the dialog is done";
     const std::string args = readText(dir / "args.txt");
     EXPECT_NE(args.find("--file-selection\n"), std::string::npos) << args;
     EXPECT_NE(args.find("--title=Import BVH\n"), std::string::npos) << args;
@@ -328,10 +331,12 @@ TEST(PortalFileChooser, AsksTheDesktopPortalAndReadsItsResponse) {
     FakePortal portal(bus.address(), 0, "file://" + dir.string() + "/my%20walk.bvh");
     ASSERT_TRUE(portal.serving());
 
-    PortalFileChooser chooser(bvhRequest(FileDialogMode::Save, dir));
+    std::atomic<int> wakes{0};
+    PortalFileChooser chooser(bvhRequest(FileDialogMode::Save, dir), [&] { ++wakes; });
     EXPECT_EQ(chooser.poll().status, Status::Pending) << "the portal's answer comes later, on the worker";
     const FileDialogAnswer a = waitFor(chooser);
     ASSERT_EQ(a.status, Status::Chosen) << a.reason;
+    EXPECT_EQ(wakes, 1) << "the UI loop is woken when the answer arrives";
     EXPECT_EQ(a.file, dir / "my walk.bvh");
     EXPECT_EQ(portal.method, "SaveFile");
     EXPECT_EQ(portal.title, "Export clip");
