@@ -15,6 +15,7 @@ packages=(
   libgtest-dev
   clang-14 libclang-rt-14-dev               # libFuzzer + ASan/UBSan for the readers' fuzz harnesses (scripts/fuzz.sh)
   xvfb xauth libgl1-mesa-dri mesa-utils      # headless rendering for the app's tests
+  libegl-dev libegl-mesa0                    # ... and a GL context without a display (tests/app/HeadlessGl)
   fonts-dejavu-core                          # the app's UI font
 )
 # Khronos' glTF validator runs on node: Debian's nodejs + npm, unless a node with npm is already

@@ -66,6 +66,9 @@ if(TARGET momask-studio)
     find_package(PkgConfig REQUIRED)
     pkg_check_modules(STB_TESTS REQUIRED IMPORTED_TARGET stb)
     target_link_libraries(app_tests PRIVATE PkgConfig::STB_TESTS)
+    set(OpenGL_GL_PREFERENCE GLVND)
+    find_package(OpenGL REQUIRED COMPONENTS EGL)   # HeadlessGl: StudioApp in-process without a display
+    target_link_libraries(app_tests PRIVATE OpenGL::EGL)
     pkg_check_modules(DBUS_TESTS REQUIRED IMPORTED_TARGET dbus-1)   # FileChooserTest's stand-in desktop portal
     target_link_libraries(app_tests PRIVATE PkgConfig::DBUS_TESTS)
   endif()

@@ -5,6 +5,8 @@
 
 #include <imgui.h>
 
+#include "ui/Tooltip.h"
+
 namespace momask::ui {
 
 namespace {
@@ -96,7 +98,7 @@ void AnnotationPanel::drawDrafts() {
             notifications_.push(Notifications::Kind::Error, e.what());
         }
     }
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Describe what the motion measurably does; accept the ones that fit");
+    tooltip("Describe what the motion measurably does; accept the ones that fit");
     const std::vector<std::string>& drafts = set_->takes()[static_cast<size_t>(selected_)].drafts;
     int accept = -1;
     for (size_t i = 0; i < drafts.size(); ++i) {
@@ -152,6 +154,7 @@ std::optional<AnnotationPanel::Shown> AnnotationPanel::draw(bool* visible) {
                                               t.labels->style.c_str());
             bool flagged = t.flagged;
             if (ImGui::Checkbox("Flag as bad (left out of training)", &flagged)) set_->setFlagged(selected_, flagged);
+            tooltip("A flagged take stays in the folder but dataset building and fine-tuning skip it.");
             ImGui::SameLine();
             ImGui::BeginDisabled(!t.modified);
             if (ImGui::Button("Save")) save(selected_);

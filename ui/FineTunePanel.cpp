@@ -10,6 +10,7 @@
 #include <malloc.h>
 
 #include "engine/util/AssetPaths.h"
+#include "ui/Tooltip.h"
 
 namespace momask::ui {
 
@@ -154,16 +155,20 @@ std::optional<fs::path> FineTunePanel::draw(bool* visible, const fs::path& baseM
     pathField("evaluator", "to score generated motions (optional)", evaluator, sizeof evaluator);
     ImGui::SetNextItemWidth(120);
     ImGui::InputInt("steps", &steps, 50);
+    tooltip("Training steps (batches) of the fine-tune; it stops at this count or at the time budget, whichever comes first.");
     steps = std::max(1, steps);
     ImGui::SameLine();
     ImGui::SetNextItemWidth(120);
     ImGui::SliderFloat("minutes", &minutes, 1.0f, 120.0f, "%.0f");
+    tooltip("Time budget of the training, 1-120 minutes; then the model is validated and saved.");
     ImGui::SetNextItemWidth(120);
     ImGui::SliderFloat("share of base data per batch", &replayShare, 0.0f, 0.9f, "%.2f");
+    tooltip("Fraction of every batch drawn from the base model's own data (0-0.9), so the model learns your takes without "
+            "forgetting what it knew; 0 trains on your takes alone.");
     if (ImGui::Button("Start")) start(baseModel, false);
     ImGui::SameLine();
     if (ImGui::Button("Resume")) start(baseModel, true);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Continue a stopped fine-tune in the new model's folder");
+    tooltip("Continue a stopped fine-tune in the new model's folder");
     ImGui::EndDisabled();
     std::optional<fs::path> use;
     if (running) {

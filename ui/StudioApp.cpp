@@ -12,7 +12,10 @@
 #include "engine/motion/ForwardKinematics.h"
 #include "engine/util/AssetPaths.h"
 #include "engine/util/Error.h"
+#include "ui/ModelLicence.h"
+#include "ui/RestPose.h"
 #include "ui/Shortcuts.h"
+#include "ui/Tooltip.h"
 
 namespace momask::ui {
 namespace {
@@ -66,8 +69,15 @@ StudioApp::StudioApp(const StudioOptions& options)
       job_(options.modelDir, options.generationThreads > 0 ? options.generationThreads : defaultGenerationThreads()),
       timeline_(notifications_, options.settingsFile.empty() ? std::filesystem::path() : options.settingsFile.parent_path()),
       annotation_(notifications_),
-      fineTune_(notifications_, modelsFolderBeside(options.settingsFile)) {
-    modelDir_ = options.modelDir.empty() ? shippedModel() : options.modelDir;
+      fineTune_(notifications_, modelsFolderBeside(options.settingsFile)),
+      examplePrompts_(notifications_) {
+    shippedModel_ = shippedModel();
+    modelDir_ = options.modelDir.empty() ? shippedModel_ : options.modelDir;
+    if (viewport_.character()) {
+        restPose_.emplace(restPose(viewport_.character()->mesh()));
+        viewport_.setTrack(&*restPose_);
+        viewport_.frameCharacter(0);
+    }
     modelsFolder_ = modelsFolderBeside(options.settingsFile);
     std::snprintf(modelPath_, sizeof modelPath_, "%s", modelDir_.c_str());
     if (settingsFile_.empty()) return;
@@ -115,6 +125,7 @@ bool StudioApp::openBvh(const std::string& path) {
         showMotion(motion::readBvh(path), std::filesystem::path(path).filename().string());
         variants_.clear();
         shownSettings_.reset();
+        shownMotionModel_.clear();
         std::snprintf(openPath_, sizeof openPath_, "%s", path.c_str());
         notifications_.push(Notifications::Kind::Info, "Opened " + motionName_);
         return true;
@@ -244,6 +255,7 @@ void StudioApp::pollGeneration() {
             shownSettings_ = timeline::GenerationSettings{s.prompt, s.seconds, static_cast<std::uint64_t>(s.seed), s.steps, s.guidance};
             variants_ = std::move(result->motions);
             variant_ = 0;
+            shownMotionModel_ = modelDir_;   // models are not switched while a generation runs
             if (!variants_.empty()) showMotion(variants_[0].motion, "variant 1");
             char text[160];
             std::snprintf(text, sizeof text, "Generated %zu variant%s of %.1f s in %.0f ms", variants_.size(),
@@ -311,10 +323,30 @@ void StudioApp::drawMenu() {
 void StudioApp::drawHelpMenu() {
     if (!ImGui::BeginMenu("Help")) return;
     ImGui::MenuItem("Keyboard shortcuts", nullptr, &showShortcuts_);
+    ImGui::MenuItem("Example prompts", nullptr, &showExamplePrompts_);
+    ImGui::Separator();
+    ImGui::MenuItem("About MoMask Studio", nullptr, &showAbout_);
     ImGui::EndMenu();
 }
 
-void StudioApp::drawHelpWindows() { shortcutsWindow_.draw(&showShortcuts_); }
+void StudioApp::drawHelpWindows() {
+    shortcutsWindow_.draw(&showShortcuts_);
+    if (std::optional<ExamplePrompt> p = examplePrompts_.draw(&showExamplePrompts_)) promptPanel_.usePrompt(p->prompt, p->seconds);
+    about_.draw(&showAbout_, modelDir_, usingDefaultModel());
+}
+
+// Over the viewport while there is no motion yet: what to do first, and the example prompts.
+void StudioApp::drawFirstRunHint() {
+    const ImGuiStyle& style = ImGui::GetStyle();
+    ImGui::SetCursorPos(ImVec2(style.ItemSpacing.x * 2.0f, style.ItemSpacing.y * 2.0f));
+    ImGui::BeginGroup();
+    ImGui::TextUnformatted("Describe a motion in the prompt box on the left, then press Generate (Ctrl+Enter).");
+    if (ImGui::Button("Example prompts")) showExamplePrompts_ = true;
+    tooltip("Prompts the shipped model is measured to obey; one click puts a prompt and its duration into the prompt box");
+    ImGui::SameLine();
+    ImGui::TextDisabled("also in Help > Example prompts; Help > Keyboard shortcuts lists every key");
+    ImGui::EndGroup();
+}
 
 void StudioApp::drawGenerationSection() {
     const bool busy = job_.busy();
@@ -353,9 +385,13 @@ void StudioApp::drawModelSection() {
     for (const std::filesystem::path& dir : models) {
         const std::string label = dir == shipped ? "default" : dir.filename().string();
         if (ImGui::RadioButton(label.c_str(), dir == modelDir_) && dir != modelDir_) useModel(dir);
+        tooltip(dir == shipped ? "The shipped model (trained on the Bandai Namco data, CC BY-NC 4.0: non-commercial use). "
+                                 "The next generation uses the model picked here."
+                               : "A model fine-tuned in this app (Data > Fine-tune); the next generation uses it.");
     }
     ImGui::SetNextItemWidth(-ImGui::CalcTextSize("Use").x - 2 * ImGui::GetStyle().FramePadding.x - ImGui::GetStyle().ItemSpacing.x);
     ImGui::InputTextWithHint("##model", "model directory", modelPath_, sizeof modelPath_);
+    tooltip("Any model folder (config.json, *.safetensors, tokenizer.model, MODEL.md), e.g. one made by momask finetune.");
     ImGui::SameLine();
     if (ImGui::Button("Use")) useModel(modelPath_);
 }
@@ -363,6 +399,7 @@ void StudioApp::drawModelSection() {
 void StudioApp::showAnnotated(AnnotationPanel::Shown shown) {
     variants_.clear();
     shownSettings_.reset();
+    shownMotionModel_.clear();
     showMotion(std::move(shown.motion), shown.name);
 }
 
@@ -416,6 +453,16 @@ void StudioApp::drawRightPanel() {
     ImGui::End();
 }
 
+// The shown clip came from the default model; for the timeline, it holds generated clips while the
+// default model is in use (clips do not record their model).
+bool StudioApp::defaultModelMadeShownMotion() const {
+    if (!showingTimeline_) return !shownMotionModel_.empty() && shownMotionModel_ == shippedModel_;
+    const timeline::Timeline& t = timeline_.timeline();
+    for (int i = 0; i < t.clipCount(); ++i)
+        if (t.clip(i).settings) return usingDefaultModel();
+    return false;
+}
+
 bool StudioApp::saveProject(const std::filesystem::path& file) {
     return timeline_.save(file, viewport_.character() ? viewport_.character()->binding() : std::nullopt);
 }
@@ -436,17 +483,26 @@ void StudioApp::drawProjectSection() {
     ImGui::SetNextItemWidth(-1);
     ImGui::InputTextWithHint("##export", "out.glb or out.bvh", exportPath_, sizeof exportPath_);
     ImGui::Checkbox("metres", &exportMetres_);
+    tooltip("Write lengths in metres (Blender, glTF's unit); off: centimetres, as the model makes them.");
     ImGui::SameLine();
     bool inPlace = !exportOptions_.rootMotion;
     if (ImGui::Checkbox("in place", &inPlace)) exportOptions_.rootMotion = !inPlace;
+    tooltip("Hold the root's floor position (X, Z) at its first frame's for the whole motion; its height and turning "
+            "still move. For engines that move the character themselves. Off: the root travels as generated.");
     ImGui::SameLine();
     ImGui::Checkbox("plant feet", &exportOptions_.footSkateCleanup);
+    tooltip("Foot-skate cleanup: while an ankle touches the floor it is held where the contact began, the legs "
+            "solved by two-bone IK and eased out over 4 frames, so feet do not slide.");
     if (ImGui::Button(showingTimeline_ ? "Export timeline" : "Export this clip") && viewport_.character() && track_) {
         exportOptions_.units = exportMetres_ ? timeline::LengthUnit::Metres : timeline::LengthUnit::Centimetres;
         const CharacterView& c = *viewport_.character();   // the rig is the one attached to the shown motion
         timeline_.exportMotion(track_->motion(), exportPath_, exportOptions_, c.mesh(), c.rig());
     }
     ImGui::EndDisabled();
+    if (track_ && defaultModelMadeShownMotion()) {
+        ImGui::TextWrapped("%s", kDefaultModelLicenceShort);
+        tooltip(kDefaultModelLicenceNote);
+    }
 }
 
 void StudioApp::drawTimeline() {
@@ -492,7 +548,8 @@ void StudioApp::drawViewport() {
     ImGui::SetNextWindowSize(r.viewSize);
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
     ImGui::Begin("Viewport", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
-    viewport_.draw(playback_.frame());
+    viewport_.draw(track_ ? playback_.frame() : 0);
+    if (!track_) drawFirstRunHint();
     ImGui::End();
     ImGui::PopStyleVar();
 }

@@ -11,8 +11,10 @@
 
 #include "engine/rewrite/RewriteJob.h"
 #include "engine/generate/GenerationJob.h"
+#include "ui/AboutWindow.h"
 #include "ui/AnnotationPanel.h"
 #include "ui/DecodingProgressPanel.h"
+#include "ui/ExamplePromptsWindow.h"
 #include "ui/FineTunePanel.h"
 #include "ui/MotionTrack.h"
 #include "ui/Notifications.h"
@@ -66,7 +68,13 @@ public:
     // Selects take i of the annotation panel and plays it (what clicking it in the list does).
     bool showAnnotatedTake(int take);
     void showFineTune(bool shown) { showFineTune_ = shown; }
+    // Help > Keyboard shortcuts, Example prompts and About.
     void showShortcuts(bool shown) { showShortcuts_ = shown; }
+    void showExamplePrompts(bool shown) { showExamplePrompts_ = shown; }
+    void showAbout(bool shown) { showAbout_ = shown; }
+    const ExamplePromptsWindow& examplePrompts() const { return examplePrompts_; }
+    // The shipped default model generates (what About and the export licence note are about).
+    bool usingDefaultModel() const { return !modelDir_.empty() && modelDir_ == shippedModel_; }
     // Writes the remembered layout and options (StudioSettings) now; errors become notifications.
     void saveSettings();
     // One UI frame: input, panels, viewport rendering. dt in seconds.
@@ -90,6 +98,8 @@ private:
     void drawMenu();
     void drawHelpMenu();
     void drawHelpWindows();
+    void drawFirstRunHint();
+    bool defaultModelMadeShownMotion() const;
     void drawLeftPanel();
     void drawRightPanel();
     void drawBottomPanel();
@@ -112,10 +122,13 @@ private:
     Notifications notifications_;
     std::filesystem::path modelDir_;       // what generations use (the shipped default when not given)
     std::filesystem::path modelsFolder_;   // where fine-tuned models go (beside the settings)
+    std::filesystem::path shippedModel_;   // the default model's folder (empty when none is found)
     char modelPath_[1024] = {};
     Playback playback_;
     ViewportPanel viewport_;
     std::optional<MotionTrack> track_;
+    std::optional<MotionTrack> restPose_;   // shown while there is no motion (first run)
+    std::filesystem::path shownMotionModel_;   // the model that generated the shown clip (empty: not generated)
     std::string motionName_;
     char openPath_[1024] = {};
     generate::GenerationJob job_;
@@ -143,7 +156,9 @@ private:
     bool showAnnotation_ = false, showFineTune_ = false;
 
     ShortcutsWindow shortcutsWindow_;
-    bool showShortcuts_ = false;
+    ExamplePromptsWindow examplePrompts_;
+    AboutWindow about_;
+    bool showShortcuts_ = false, showExamplePrompts_ = false, showAbout_ = false;
 };
 
 }  // namespace momask::ui

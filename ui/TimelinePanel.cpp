@@ -5,6 +5,8 @@
 
 #include <imgui.h>
 
+#include "ui/Tooltip.h"
+
 namespace momask::ui {
 namespace {
 
@@ -142,6 +144,7 @@ TimelineAction TimelinePanel::drawClip(const timeline::Timeline& t, bool busy) {
     ImGui::SameLine();
     ImGui::SetNextItemWidth(180);
     ImGui::DragInt2("trim (frames)", trimDraft_, 1.0f, 0, c.motion->frameCount());
+    tooltip("The frames the clip plays: its first frame and one past its last (drag, or Ctrl+click to type); the frames cut off are kept, not deleted.");
     if (ImGui::IsItemDeactivatedAfterEdit() && trimDraft_[1] > trimDraft_[0]) {   // one undoable edit per drag
         result = action(Kind::Trim, i);
         result.first = trimDraft_[0];
@@ -152,11 +155,13 @@ TimelineAction TimelinePanel::drawClip(const timeline::Timeline& t, bool busy) {
     ImGui::InputText("##clipPrompt", prompt_, sizeof prompt_);
     ImGui::SameLine();
     if (ImGui::Button("Regenerate clip")) result = action(Kind::Regenerate, i), result.text = prompt_;
+    tooltip("Generate the whole clip again from this prompt, with the seed, steps and guidance of the Generate panel.");
     ImGui::SetNextItemWidth(-330);
     ImGui::InputText("##rangePrompt", rangePrompt_, sizeof rangePrompt_);
     ImGui::SameLine();
     ImGui::SetNextItemWidth(120);
     ImGui::DragFloatRange2("##range", &rangeFrom_, &rangeTo_, 0.02f, 0.0f, c.motion->durationSeconds(), "%.2f s");
+    tooltip("The time range (seconds into the clip) to regenerate; the motion around it is kept and the new part joins it.");
     ImGui::SameLine();
     if (ImGui::Button("Regenerate range")) {
         result = action(Kind::RegenerateRange, i);
@@ -178,9 +183,12 @@ TimelineAction TimelinePanel::drawTransition(const timeline::Timeline& t, bool b
     int kind = static_cast<int>(tr.kind);
     ImGui::SetNextItemWidth(170);
     bool changed = ImGui::Combo("##kind", &kind, "cut\0blend\0model in-between\0");
+    tooltip("How this clip runs into the next: cut = the next starts right after, root-aligned; blend = the two overlap by "
+            "the window and crossfade; model in-between = the model generates the window's frames from a prompt.");
     ImGui::SameLine();
     ImGui::SetNextItemWidth(120);
     ImGui::SliderFloat("window", &windowDraft_, 0.1f, 2.0f, "%.2f s");
+    tooltip("Length of the overlap a blend or an in-between takes, 0.1-2 s (the timeline gets this much shorter). Unused by cut.");
     changed |= ImGui::IsItemDeactivatedAfterEdit();   // one undoable edit per drag
     if (changed) {
         tr.kind = static_cast<timeline::TransitionKind>(kind);

@@ -50,6 +50,9 @@ struct Options {
     momask::studio::SoakOptions soak;
     std::string annotate;
     bool fineTuneWindow = false;
+    std::string screenshotUi;
+    std::string pointer;     // "X,Y" in window pixels; empty: the real mouse
+    int clickFrame = 0;      // with pointer: the left button is down on this frame (1 = the first)
 };
 
 // Milliseconds since the process started (dynamic loading of libtorch included), from the kernel's
@@ -163,11 +166,21 @@ int main(int argc, char** argv) {
     cli.add_option("--annotate", opt.annotate, "open the annotation window on this folder of takes (its first take plays)")
         ->check(CLI::ExistingDirectory);
     cli.add_flag("--finetune-window", opt.fineTuneWindow, "open the fine-tune window");
+    cli.add_option("--screenshot-ui", opt.screenshotUi, "open a Help window at start (for screenshots)")
+        ->check(CLI::IsMember({"shortcuts", "example-prompts", "about"}));
+    cli.add_option("--pointer", opt.pointer, "hold the mouse pointer at X,Y (window pixels) in every frame, e.g. for a tooltip");
+    cli.add_option("--click-frame", opt.clickFrame, "with --pointer: press the left button on this frame, e.g. to open a menu")
+        ->check(CLI::PositiveNumber);
     cli.add_flag("--overlay", opt.overlay, "draw the stick figure over the character instead of beside it");
     cli.add_option("--screenshot-at-step", opt.screenshotAtStep, "with --prompt: capture once decoding reaches this step")
         ->check(CLI::PositiveNumber);
     CLI11_PARSE(cli, argc, argv);
 
+    float pointerX = 0.0f, pointerY = 0.0f;
+    if (!opt.pointer.empty() && std::sscanf(opt.pointer.c_str(), "%f,%f", &pointerX, &pointerY) != 2) {
+        std::fprintf(stderr, "momask-studio: error: --pointer must be X,Y, got '%s'\n", opt.pointer.c_str());
+        return 1;
+    }
     int width = 1600, height = 900;
     if (std::sscanf(opt.size.c_str(), "%dx%d", &width, &height) != 2 || width < 320 || height < 240) {
         std::fprintf(stderr, "momask-studio: error: --size must be WxH with W >= 320 and H >= 240, got '%s'\n", opt.size.c_str());
@@ -227,6 +240,9 @@ int main(int argc, char** argv) {
             if (app.annotation().set() && app.annotation().set()->size() > 0) app.showAnnotatedTake(0);
         }
         app.showFineTune(opt.fineTuneWindow);
+        app.showShortcuts(opt.screenshotUi == "shortcuts");
+        app.showExamplePrompts(opt.screenshotUi == "example-prompts");
+        app.showAbout(opt.screenshotUi == "about");
         if (opt.frame >= 0) {
             app.playback().setPlaying(false);
             app.playback().seek(static_cast<float>(opt.frame) / app.playback().fps());
@@ -263,6 +279,10 @@ int main(int argc, char** argv) {
 
             ImGui_ImplOpenGL3_NewFrame();
             ImGui_ImplGlfw_NewFrame();
+            if (!opt.pointer.empty()) {   // after the backend, which reads the real mouse
+                io.MousePos = ImVec2(pointerX, pointerY);
+                io.MouseDown[0] = frames + 1 == opt.clickFrame;
+            }
             ImGui::NewFrame();
             app.frame(dt, std::chrono::duration<double>(now - start).count());
             ImGui::Render();
