@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "HeadlessGl.h"
+#include "ImGuiDriver.h"
 #include "TestData.h"
 #include "engine/util/AssetPaths.h"
 #include "ui/AboutWindow.h"
@@ -22,46 +23,6 @@
 namespace {
 
 namespace fs = std::filesystem;
-
-// StudioApp in a 1280x720 ImGui frame loop; no renderer backend (nothing is put on a screen).
-class Studio {
-public:
-    Studio() {
-        ImGui::CreateContext();
-        ImGuiIO& io = ImGui::GetIO();
-        io.IniFilename = nullptr;
-        io.DisplaySize = ImVec2(1280, 720);
-        unsigned char* pixels = nullptr;
-        int w = 0, h = 0;
-        io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
-        app_.emplace(momask::ui::StudioOptions{});
-    }
-    ~Studio() {
-        app_.reset();
-        ImGui::DestroyContext();
-    }
-    momask::ui::StudioApp& app() { return *app_; }
-
-    void frame(ImVec2 mouse = ImVec2(-1, -1), bool down = false) {
-        ImGuiIO& io = ImGui::GetIO();
-        io.DeltaTime = 1.0f / 60.0f;
-        io.MousePos = mouse;
-        io.MouseDown[0] = down;
-        ImGui::NewFrame();
-        app_->frame(io.DeltaTime, time_ += io.DeltaTime);
-        ImGui::Render();
-    }
-    // Press and release the left button at `at`, as a click does.
-    void click(ImVec2 at) {
-        frame(at);
-        frame(at, true);
-        frame(at);
-    }
-
-private:
-    std::optional<momask::ui::StudioApp> app_;
-    double time_ = 0.0;
-};
 
 const momask::ui::ExamplePrompt* listed(const std::vector<momask::ui::ExamplePrompt>& prompts, const std::string& text) {
     for (const momask::ui::ExamplePrompt& p : prompts)
@@ -105,22 +66,23 @@ TEST(ExamplePrompts, ABrokenListIsAnErrorNamingTheFile) {
 TEST(ExamplePrompts, AClickPutsThePromptAndItsDurationIntoThePromptBox) {
     momask::test::HeadlessGl gl;
     if (!gl.ok()) GTEST_SKIP() << gl.error();
-    Studio studio;
-    momask::ui::StudioApp& app = studio.app();
+    momask::test::ImGuiDriver input;
+    momask::ui::StudioApp app(momask::ui::StudioOptions{});
+    const auto ui = [&](double now) { app.frame(1.0f / 60.0f, now); };
     const std::vector<momask::ui::ExamplePrompt>& prompts = app.examplePrompts().prompts();
     ASSERT_FALSE(prompts.empty());
     app.promptSettings().seconds = 9.5f;   // no example is that long
     app.showExamplePrompts(true);
-    studio.frame();
-    studio.frame();
+    input.frame(ui);
+    input.frame(ui);
     const ImGuiWindow* window = ImGui::FindWindowByName("Example prompts");
     ASSERT_NE(window, nullptr);
     ASSERT_TRUE(window->Active) << "the window did not open";
-    // Two rows of the table: a third and two thirds down the window.
+    // Two rows of the table, 40 % and 75 % down the window.
     const std::string before = app.promptSettings().prompt;
     std::set<std::string> picked;
     for (const float down : {0.4f, 0.75f}) {
-        studio.click(ImVec2(window->Pos.x + window->Size.x * 0.3f, window->Pos.y + window->Size.y * down));
+        input.click(ImVec2(window->Pos.x + window->Size.x * 0.3f, window->Pos.y + window->Size.y * down), ui);
         const momask::ui::PromptSettings& s = app.promptSettings();
         const momask::ui::ExamplePrompt* p = listed(prompts, s.prompt);
         ASSERT_NE(p, nullptr) << "the prompt box holds '" << s.prompt << "', not an example";
