@@ -133,8 +133,10 @@ void PromptPanel::drawRewriteSettings(rewrite::RewriteSettings& settings) {
                        "OpenAI-compatible endpoint on plain http:// (e.g. llama.cpp's llama-server).");
     ImGui::SetNextItemWidth(-90);
     if (ImGui::InputText("base URL", baseUrl_, sizeof baseUrl_)) settings.baseUrl = baseUrl_;
+    tooltip("The endpoint up to /v1, e.g. http://127.0.0.1:8080/v1; the app posts to its /chat/completions.");
     ImGui::SetNextItemWidth(-90);
     if (ImGui::InputTextWithHint("model", "(the server's)", model_, sizeof model_)) settings.model = model_;
+    tooltip("The language model's name as the endpoint knows it; empty: whatever model the server runs.");
     float timeout = static_cast<float>(settings.timeoutSeconds);
     ImGui::SetNextItemWidth(-90);
     if (ImGui::SliderFloat("timeout", &timeout, 1.0f, 300.0f, "%.0f s", ImGuiSliderFlags_Logarithmic))
