@@ -24,7 +24,7 @@ std::string sizeText(std::uintmax_t bytes) {
 void FileBrowser::open(FileDialogRequest request, std::vector<FileBrowserModel::Place> places) {
     model_.emplace(std::move(request), std::move(places));
     setField(model_->request().mode == FileDialogMode::Save ? model_->request().fileName : std::string());
-    justOpened_ = true;
+    focusField_ = true;
 }
 
 void FileBrowser::setField(const std::string& text) { std::snprintf(field_, sizeof field_, "%s", text.c_str()); }
@@ -115,8 +115,8 @@ std::optional<FileDialogAnswer> FileBrowser::draw() {
     const float buttons = ImGui::CalcTextSize("Cancel").x + ImGui::CalcTextSize(save ? "Save" : "Open").x +
                           ImGui::GetStyle().FramePadding.x * 4 + ImGui::GetStyle().ItemSpacing.x * 2;
     ImGui::SetNextItemWidth(-buttons);
-    if (justOpened_) ImGui::SetKeyboardFocusHere();
-    justOpened_ = false;
+    if (focusField_) ImGui::SetKeyboardFocusHere();
+    focusField_ = false;
     const bool enter = ImGui::InputTextWithHint("##path", save ? "file name or path" : "file name or path (Enter)", field_, sizeof field_,
                                                 ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
     ImGui::SameLine();
@@ -127,7 +127,7 @@ std::optional<FileDialogAnswer> FileBrowser::draw() {
         const std::filesystem::path before = model_->folder();
         model_->submit(field_);
         if (model_->folder() != before) setField("");   // a typed folder was entered
-        if (enter) ImGui::SetKeyboardFocusHere(-1);     // Enter let go of the field: back to it, to keep typing
+        focusField_ = enter;   // Enter let go of the field: back to it next frame, to keep typing
     }
     if (!request.filters.empty()) {
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 16.0f);

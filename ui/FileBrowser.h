@@ -26,7 +26,7 @@ private:
     void setField(const std::string& text);
 
     std::optional<FileBrowserModel> model_;
-    bool justOpened_ = false;
+    bool focusField_ = false;   // give the path field the keyboard in the next frame
     char field_[1024] = {};
 };
 

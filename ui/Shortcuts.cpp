@@ -47,9 +47,21 @@ const std::vector<Shortcut>& shortcuts() {
         {ShortcutAction::FrameCharacter, {letter('F')}, "Frame the character in the viewport", ShortcutScope::NotTyping},
         {ShortcutAction::Undo, {ctrl(letter('Z'))}, "Undo a timeline edit", ShortcutScope::NotTyping},
         {ShortcutAction::Redo, {ctrlShift(letter('Z')), ctrl(letter('Y'))}, "Redo a timeline edit", ShortcutScope::NotTyping},
-        {ShortcutAction::Save, {ctrl(letter('S'))}, "Save the open project", ShortcutScope::NotTyping},
+        {ShortcutAction::NewProject, {ctrl(letter('N'))}, "New project (asks about unsaved changes)", ShortcutScope::Anywhere},
+        {ShortcutAction::Open, {ctrl(letter('O'))}, "Open a project, BVH or character", ShortcutScope::Anywhere},
+        {ShortcutAction::Save, {ctrl(letter('S'))}, "Save the project (Save As when it has no file yet)", ShortcutScope::Anywhere},
+        {ShortcutAction::SaveAs, {ctrlShift(letter('S'))}, "Save the project under a new name", ShortcutScope::Anywhere},
+        {ShortcutAction::ExportTimeline, {ctrl(letter('E'))}, "Export the timeline (.glb or .bvh)", ShortcutScope::Anywhere},
+        {ShortcutAction::ExportClip, {ctrlShift(letter('E'))}, "Export the shown clip (.glb or .bvh)", ShortcutScope::Anywhere},
+        {ShortcutAction::Quit, {ctrl(letter('Q'))}, "Quit (asks about unsaved changes)", ShortcutScope::Anywhere},
     };
     return table;
+}
+
+std::string shortcutText(ShortcutAction action) {
+    for (const Shortcut& s : shortcuts())
+        if (s.action == action && !s.chords.empty()) return s.chords.front().text();
+    return {};
 }
 
 const char* scopeText(ShortcutScope scope) {

@@ -10,7 +10,10 @@
 
 namespace momask::ui {
 
-enum class ShortcutAction { Generate, PlayPause, NextFrame, PreviousFrame, FrameCharacter, Undo, Redo, Save };
+enum class ShortcutAction {
+    Generate, PlayPause, NextFrame, PreviousFrame, FrameCharacter, Undo, Redo,
+    NewProject, Open, Save, SaveAs, ExportTimeline, ExportClip, Quit   // the File menu's
+};
 
 // Where a shortcut works: Anywhere also while a text field has the keyboard (Ctrl+Enter in the
 // prompt box); NotTyping only when no text field is being edited.
@@ -37,6 +40,8 @@ struct Shortcut {
 
 const std::vector<Shortcut>& shortcuts();
 const char* scopeText(ShortcutScope scope);
+// The first chord of `action` as the menus show it ("Ctrl+Shift+S"); empty when it has none.
+std::string shortcutText(ShortcutAction action);
 // The action `chord` does, or none; typing: a text field has the keyboard.
 std::optional<ShortcutAction> shortcutFor(const KeyChord& chord, bool typing);
 // The actions whose chord was pressed this ImGui frame (with exactly its modifiers, no Alt).

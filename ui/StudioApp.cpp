@@ -56,6 +56,14 @@ std::filesystem::path modelsFolderBeside(const std::filesystem::path& settingsFi
     return (settingsFile.empty() ? std::filesystem::current_path() : settingsFile.parent_path()) / "models";
 }
 
+// The file choosers to try (FileChooser::orderFromEnvironment); a bad MOMASK_FILE_DIALOG is reported.
+std::vector<FileChooserKind> fileChooserOrder(Notifications& notifications) {
+    std::string warning;
+    std::vector<FileChooserKind> order = FileChooser::orderFromEnvironment(warning);
+    if (!warning.empty()) notifications.push(Notifications::Kind::Error, warning);
+    return order;
+}
+
 int defaultGenerationThreads() {
     const unsigned cores = std::thread::hardware_concurrency();
     return cores > 1 ? static_cast<int>(cores) - 1 : 1;
@@ -70,6 +78,7 @@ StudioApp::StudioApp(const StudioOptions& options)
       timeline_(notifications_, options.settingsFile.empty() ? std::filesystem::path() : options.settingsFile.parent_path()),
       annotation_(notifications_),
       fineTune_(notifications_, modelsFolderBeside(options.settingsFile)),
+      fileMenu_(*this, fileChooserOrder(notifications_)),
       examplePrompts_(notifications_) {
     shippedModel_ = shippedModel();
     modelDir_ = options.modelDir.empty() ? shippedModel_ : options.modelDir;
@@ -127,6 +136,7 @@ bool StudioApp::openBvh(const std::string& path) {
         shownSettings_.reset();
         shownMotionModel_.clear();
         std::snprintf(openPath_, sizeof openPath_, "%s", path.c_str());
+        settings_.recent.add(path);
         notifications_.push(Notifications::Kind::Info, "Opened " + motionName_);
         return true;
     } catch (const std::exception& e) {
@@ -188,6 +198,7 @@ bool StudioApp::openProject(const std::string& path) {
     if (!timeline_.open(path, character)) return false;
     if (character) viewport_.loadCharacter(character->file.string(), character->centimetresPerUnit, character->jointMap);
     std::snprintf(projectPath_, sizeof projectPath_, "%s", path.c_str());
+    settings_.recent.add(path);
     showTimelineTrack();
     return true;
 }
@@ -291,15 +302,20 @@ void StudioApp::handleShortcuts() {
                 timeline_.redo();
                 timelinePanel_.forget();
                 break;
-            case ShortcutAction::Save:
-                if (timeline_.projectPath()) saveProject(*timeline_.projectPath());
-                break;
+            case ShortcutAction::NewProject: fileMenu_.run(FileMenu::Command::New); break;
+            case ShortcutAction::Open: fileMenu_.run(FileMenu::Command::Open); break;
+            case ShortcutAction::Save: fileMenu_.run(FileMenu::Command::Save); break;
+            case ShortcutAction::SaveAs: fileMenu_.run(FileMenu::Command::SaveAs); break;
+            case ShortcutAction::ExportTimeline: fileMenu_.run(FileMenu::Command::ExportTimeline); break;
+            case ShortcutAction::ExportClip: fileMenu_.run(FileMenu::Command::ExportClip); break;
+            case ShortcutAction::Quit: fileMenu_.run(FileMenu::Command::Quit); break;
         }
     }
 }
 
 void StudioApp::drawMenu() {
     if (!ImGui::BeginMainMenuBar()) return;
+    fileMenu_.drawMenu();
     if (ImGui::BeginMenu("Data")) {
         ImGui::MenuItem("Annotate takes...", nullptr, &showAnnotation_);
         ImGui::MenuItem("Fine-tune...", nullptr, &showFineTune_);
@@ -464,24 +480,46 @@ bool StudioApp::defaultModelMadeShownMotion() const {
 }
 
 bool StudioApp::saveProject(const std::filesystem::path& file) {
-    return timeline_.save(file, viewport_.character() ? viewport_.character()->binding() : std::nullopt);
+    if (!timeline_.save(file, viewport_.character() ? viewport_.character()->binding() : std::nullopt)) return false;
+    settings_.recent.add(file);
+    std::snprintf(projectPath_, sizeof projectPath_, "%s", file.c_str());
+    return true;
 }
 
-void StudioApp::drawProjectSection() {
-    if (!ImGui::CollapsingHeader("Project and export", ImGuiTreeNodeFlags_DefaultOpen)) return;
-    ImGui::SetNextItemWidth(-1);
-    ImGui::InputTextWithHint("##project", "project.momask", projectPath_, sizeof projectPath_);
-    if (ImGui::Button("Open")) openProject(projectPath_);
-    ImGui::SameLine();
-    if (ImGui::Button(timeline_.modified() ? "Save *" : "Save")) saveProject(projectPath_);
-    ImGui::SameLine();
-    if (ImGui::Button("New")) {
-        timeline_.clear();
-        showingTimeline_ = false;
+void StudioApp::newProject() {
+    timeline_.clear();
+    showingTimeline_ = false;
+    projectPath_[0] = '\0';
+}
+
+bool StudioApp::canExportClip() const { return track_ && !showingTimeline_ && viewport_.character(); }
+
+bool StudioApp::canExportTimeline() const { return timeline_.rendered() && viewport_.character(); }
+
+bool StudioApp::exportClip(const std::filesystem::path& file) {
+    if (!canExportClip()) {
+        notifications_.push(Notifications::Kind::Error, "No clip to export: open or generate a motion first");
+        return false;
     }
-    ImGui::BeginDisabled(!track_);
-    ImGui::SetNextItemWidth(-1);
-    ImGui::InputTextWithHint("##export", "out.glb or out.bvh", exportPath_, sizeof exportPath_);
+    return exportShown(file);
+}
+
+bool StudioApp::exportTimeline(const std::filesystem::path& file) {
+    if (!canExportTimeline()) {
+        notifications_.push(Notifications::Kind::Error, "No timeline to export: add a clip to it first");
+        return false;
+    }
+    if (!showingTimeline_) showTimelineTrack();   // attaches the character's rig to the timeline's motion
+    return exportShown(file);
+}
+
+bool StudioApp::exportShown(const std::filesystem::path& file) {
+    exportOptions_.units = exportMetres_ ? timeline::LengthUnit::Metres : timeline::LengthUnit::Centimetres;
+    const CharacterView& c = *viewport_.character();   // the rig is the one attached to the shown motion
+    return timeline_.exportMotion(track_->motion(), file, exportOptions_, c.mesh(), c.rig());
+}
+
+void StudioApp::drawExportOptions() {
     ImGui::Checkbox("metres", &exportMetres_);
     tooltip("Write lengths in metres (Blender, glTF's unit); off: centimetres, as the model makes them.");
     ImGui::SameLine();
@@ -493,16 +531,27 @@ void StudioApp::drawProjectSection() {
     ImGui::Checkbox("plant feet", &exportOptions_.footSkateCleanup);
     tooltip("Foot-skate cleanup: while an ankle touches the floor it is held where the contact began, the legs "
             "solved by two-bone IK and eased out over 4 frames, so feet do not slide.");
-    if (ImGui::Button(showingTimeline_ ? "Export timeline" : "Export this clip") && viewport_.character() && track_) {
-        exportOptions_.units = exportMetres_ ? timeline::LengthUnit::Metres : timeline::LengthUnit::Centimetres;
-        const CharacterView& c = *viewport_.character();   // the rig is the one attached to the shown motion
-        timeline_.exportMotion(track_->motion(), exportPath_, exportOptions_, c.mesh(), c.rig());
-    }
-    ImGui::EndDisabled();
     if (track_ && defaultModelMadeShownMotion()) {
         ImGui::TextWrapped("%s", kDefaultModelLicenceShort);
         tooltip(kDefaultModelLicenceNote);
     }
+}
+
+void StudioApp::drawProjectSection() {
+    if (!ImGui::CollapsingHeader("Project and export", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    ImGui::SetNextItemWidth(-1);
+    ImGui::InputTextWithHint("##project", "project.momask", projectPath_, sizeof projectPath_);
+    if (ImGui::Button("Open")) openProject(projectPath_);
+    ImGui::SameLine();
+    if (ImGui::Button(timeline_.modified() ? "Save *" : "Save")) saveProject(projectPath_);
+    ImGui::SameLine();
+    if (ImGui::Button("New")) newProject();
+    ImGui::BeginDisabled(!track_);
+    ImGui::SetNextItemWidth(-1);
+    ImGui::InputTextWithHint("##export", "out.glb or out.bvh", exportPath_, sizeof exportPath_);
+    drawExportOptions();
+    if (ImGui::Button(showingTimeline_ ? "Export timeline" : "Export this clip") && viewport_.character() && track_) exportShown(exportPath_);
+    ImGui::EndDisabled();
 }
 
 void StudioApp::drawTimeline() {
@@ -575,6 +624,7 @@ void StudioApp::frame(float dt, double now) {
     drawViewport();
     drawDataWindows();
     drawHelpWindows();
+    fileMenu_.draw();
     notifications_.draw(now);
 }
 

@@ -15,6 +15,7 @@
 #include "ui/AnnotationPanel.h"
 #include "ui/DecodingProgressPanel.h"
 #include "ui/ExamplePromptsWindow.h"
+#include "ui/FileMenu.h"
 #include "ui/FineTunePanel.h"
 #include "ui/MotionTrack.h"
 #include "ui/Notifications.h"
@@ -57,6 +58,21 @@ public:
     bool openProject(const std::string& path);
     // Saves the timeline and the character binding (file, units, joint mapping) to `file`.
     bool saveProject(const std::filesystem::path& file);
+    // What File > New does: an empty timeline without a project file.
+    void newProject();
+    // What Export clip... / Export timeline... do once a .glb or .bvh name is chosen, with the export
+    // options (drawExportOptions): the shown clip, or the rendered timeline (then shown). Errors
+    // become notifications.
+    bool canExportClip() const;
+    bool canExportTimeline() const;
+    bool exportClip(const std::filesystem::path& file);
+    bool exportTimeline(const std::filesystem::path& file);
+    // The export options (units, in place, plant feet) as controls in the current ImGui window.
+    void drawExportOptions();
+    // The File menu: what its items and shortcuts do, its dialogs and the window title.
+    FileMenu& fileMenu() { return fileMenu_; }
+    // Files opened and saved, for Open Recent (saved with the settings).
+    RecentFiles& recentFiles() { return settings_.recent; }
     TimelineController& timeline() { return timeline_; }
     // Generations use this model directory from the next one on; false (with a notification) while
     // one runs.
@@ -112,6 +128,7 @@ private:
     void readPanelSize(float PanelSizes::*member, bool height);
     void drawTimeline();
     void drawProjectSection();
+    bool exportShown(const std::filesystem::path& file);
     void drawModelSection();
     void drawDataWindows();
     void showAnnotated(AnnotationPanel::Shown shown);
@@ -154,6 +171,7 @@ private:
     AnnotationPanel annotation_;
     FineTunePanel fineTune_;
     bool showAnnotation_ = false, showFineTune_ = false;
+    FileMenu fileMenu_;
 
     ShortcutsWindow shortcutsWindow_;
     ExamplePromptsWindow examplePrompts_;

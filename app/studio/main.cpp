@@ -166,8 +166,8 @@ int main(int argc, char** argv) {
     cli.add_option("--annotate", opt.annotate, "open the annotation window on this folder of takes (its first take plays)")
         ->check(CLI::ExistingDirectory);
     cli.add_flag("--finetune-window", opt.fineTuneWindow, "open the fine-tune window");
-    cli.add_option("--screenshot-ui", opt.screenshotUi, "open a Help window at start (for screenshots)")
-        ->check(CLI::IsMember({"shortcuts", "example-prompts", "about"}));
+    cli.add_option("--screenshot-ui", opt.screenshotUi, "open a Help window, or File > Open's file browser, at start (for screenshots)")
+        ->check(CLI::IsMember({"shortcuts", "example-prompts", "about", "file-browser"}));
     cli.add_option("--pointer", opt.pointer, "hold the mouse pointer at X,Y (window pixels) in every frame, e.g. for a tooltip");
     cli.add_option("--click-frame", opt.clickFrame, "with --pointer: press the left button on this frame, e.g. to open a menu")
         ->check(CLI::PositiveNumber);
@@ -243,6 +243,15 @@ int main(int argc, char** argv) {
         app.showShortcuts(opt.screenshotUi == "shortcuts");
         app.showExamplePrompts(opt.screenshotUi == "example-prompts");
         app.showAbout(opt.screenshotUi == "about");
+        if (opt.screenshotUi == "file-browser") app.fileMenu().run(momask::ui::FileMenu::Command::Open);
+        // The window's close button is File > Quit: it asks about unsaved changes first.
+        glfwSetWindowUserPointer(window, &app);
+        glfwSetWindowCloseCallback(window, [](GLFWwindow* w) {
+            glfwSetWindowShouldClose(w, GLFW_FALSE);
+            static_cast<momask::ui::StudioApp*>(glfwGetWindowUserPointer(w))->fileMenu().run(momask::ui::FileMenu::Command::Quit);
+        });
+        app.fileMenu().chooser().setWake([] { glfwPostEmptyEvent(); });   // a native dialog answered: draw now
+        std::string title;
         if (opt.frame >= 0) {
             app.playback().setPlaying(false);
             app.playback().seek(static_cast<float>(opt.frame) / app.playback().fps());
@@ -271,7 +280,7 @@ int main(int argc, char** argv) {
         while (!glfwWindowShouldClose(window)) {
             const auto frameStart = std::chrono::steady_clock::now();
             const double frameStartSeconds = glfwGetTime();
-            for (const std::string& path : g_dropped) app.openBvh(path);
+            for (const std::string& path : g_dropped) app.fileMenu().open(path);
             g_dropped.clear();
             const auto now = std::chrono::steady_clock::now();
             const float dt = std::chrono::duration<float>(now - last).count();
@@ -285,6 +294,11 @@ int main(int argc, char** argv) {
             }
             ImGui::NewFrame();
             app.frame(dt, std::chrono::duration<double>(now - start).count());
+            if (app.fileMenu().quitConfirmed()) glfwSetWindowShouldClose(window, GLFW_TRUE);
+            if (app.fileMenu().windowTitle() != title) {
+                title = app.fileMenu().windowTitle();
+                glfwSetWindowTitle(window, title.c_str());
+            }
             ImGui::Render();
             int fbw = 0, fbh = 0;
             glfwGetFramebufferSize(window, &fbw, &fbh);
@@ -325,6 +339,7 @@ int main(int argc, char** argv) {
             pacer.waitForNextFrame(frameStartSeconds, {app.animating() || drawEveryFrame, ImGui::GetIO().WantTextInput});
         }
         app.saveSettings();
+        glfwSetWindowCloseCallback(window, nullptr);
     }
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
