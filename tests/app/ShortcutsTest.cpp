@@ -3,6 +3,7 @@
 // itself), nothing unlisted does anything, and no chord is listed twice.
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -18,6 +19,7 @@
 #include "model/GeneratorTestModel.h"
 #include "ui/Shortcuts.h"
 #include "ui/ShortcutsWindow.h"
+#include "ui/FileMenu.h"
 #include "ui/StudioApp.h"
 
 namespace {
@@ -98,7 +100,7 @@ int differingBytes(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b)
 }  // namespace
 
 // Each chord of the table, pressed in a running StudioApp (in-process, headless GL, the tiny random
-// model), does what its row says.
+// model), does what its row says; a row without a check here fails.
 TEST(Shortcuts, TheAppDoesWhatEachShortcutSays) {
     momask::test::HeadlessGl gl;
     if (!gl.ok()) GTEST_SKIP() << gl.error();
@@ -106,12 +108,15 @@ TEST(Shortcuts, TheAppDoesWhatEachShortcutSays) {
     const fs::path dir = momask::test::scratchDir();
     const fs::path model = momask::test::writeTinyModel(dir / "model");
     momask::motion::writeBvh(momask::test::walkingMotion(momask::test::bandaiLikeCharacter(), 90, 30.0f), dir / "walk.bvh");
+    ::setenv("MOMASK_FILE_DIALOG", "inapp", 1);   // File > Open and Save As open the in-app browser
     momask::test::ImGuiDriver input;
     momask::ui::StudioApp app(momask::ui::StudioOptions{model, 1, {}});
     const auto ui = [&](double now) { app.frame(1.0f / 60.0f, now); };
     ASSERT_TRUE(app.openBvh((dir / "walk.bvh").string()));
     input.frame(ui);
     std::set<ShortcutAction> done;
+    momask::ui::TimelineAction add;
+    add.kind = momask::ui::TimelineAction::Kind::AddCurrent;
     for (const momask::ui::Shortcut& s : momask::ui::shortcuts())
         for (const KeyChord& c : s.chords) {
             SCOPED_TRACE(c.text());
@@ -153,8 +158,6 @@ TEST(Shortcuts, TheAppDoesWhatEachShortcutSays) {
                 }
                 case ShortcutAction::Undo:
                 case ShortcutAction::Redo: {
-                    momask::ui::TimelineAction add;
-                    add.kind = momask::ui::TimelineAction::Kind::AddCurrent;
                     app.handleTimelineAction(add);
                     const int clips = app.timeline().timeline().clipCount();
                     if (s.action == ShortcutAction::Redo) input.press('Z', true, false, ui);   // something to redo
@@ -165,12 +168,44 @@ TEST(Shortcuts, TheAppDoesWhatEachShortcutSays) {
                 }
                 case ShortcutAction::Save: {
                     ASSERT_TRUE(app.saveProject(dir / "project.momask"));
-                    momask::ui::TimelineAction add;
-                    add.kind = momask::ui::TimelineAction::Kind::AddCurrent;
                     app.handleTimelineAction(add);
                     ASSERT_TRUE(app.timeline().modified());
                     pressChord();
                     EXPECT_FALSE(app.timeline().modified()) << "not saved";
+                    done.insert(s.action);
+                    break;
+                }
+                case ShortcutAction::NewProject: {   // nothing unsaved: the timeline empties at once
+                    app.handleTimelineAction(add);
+                    ASSERT_TRUE(app.saveProject(dir / "project.momask"));
+                    pressChord();
+                    EXPECT_EQ(app.timeline().timeline().clipCount(), 0);
+                    done.insert(s.action);
+                    break;
+                }
+                case ShortcutAction::Open:
+                case ShortcutAction::SaveAs: {   // the file dialog (the in-app browser here) opens; Escape closes it
+                    pressChord();
+                    EXPECT_TRUE(app.fileMenu().chooser().browser().isOpen());
+                    input.press(256, false, false, ui);   // GLFW_KEY_ESCAPE
+                    EXPECT_FALSE(app.fileMenu().chooser().isOpen());
+                    done.insert(s.action);
+                    break;
+                }
+                case ShortcutAction::ExportTimeline:
+                case ShortcutAction::ExportClip: {   // the export options open (a modal popup); Escape closes them
+                    app.handleTimelineAction(add);
+                    pressChord();
+                    EXPECT_TRUE(ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId));
+                    input.press(256, false, false, ui);
+                    EXPECT_FALSE(ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId));
+                    done.insert(s.action);
+                    break;
+                }
+                case ShortcutAction::Quit: {   // nothing unsaved: Quit needs no answer
+                    ASSERT_TRUE(app.saveProject(dir / "project.momask"));
+                    pressChord();
+                    EXPECT_TRUE(app.fileMenu().quitConfirmed());
                     done.insert(s.action);
                     break;
                 }
