@@ -17,7 +17,8 @@ namespace momask::train {
 
 struct StepLoss {
     torch::Tensor loss;                       // 0-dim, to back-propagate
-    std::map<std::string, double> metrics;    // reported as the mean over each log interval
+    std::map<std::string, double> metrics;    // reported as the mean over each log interval; the same
+                                              // names at every step (a data-parallel run averages them by position)
 };
 
 struct Validation {
