@@ -20,6 +20,7 @@ const FileFilter kBvhFilter{"BVH motion", {".bvh"}};
 const FileFilter kCharacterFilter{"glTF character", {".glb", ".gltf"}};
 const FileFilter kGlbFilter{"glTF binary", {".glb"}};
 const FileFilter kAllFilter{"All files", {}};
+constexpr float kGltfCentimetresPerUnit = 100.0f;   // glTF lengths are metres
 
 std::string lowerExtension(const fs::path& file) {
     std::string ext = file.extension().string();
@@ -123,7 +124,7 @@ void FileMenu::open(const fs::path& file) {
     if (ext == ".bvh") {
         app_.openBvh(file.string());
     } else if (ext == ".glb" || ext == ".gltf") {
-        if (app_.viewport().loadCharacter(file.string(), 100.0f)) app_.recentFiles().add(file);   // glTF lengths are metres
+        if (app_.viewport().loadCharacter(file.string(), kGltfCentimetresPerUnit)) app_.recentFiles().add(file);
     } else {
         guard(Guarded::OpenFile, file);
     }
@@ -178,7 +179,9 @@ void FileMenu::answered(Purpose purpose, const fs::path& chosen) {
             afterSave_ = Guarded::None;
             break;
         case Purpose::ImportBvh: app_.openBvh(file.string()); break;
-        case Purpose::ImportCharacter: open(file); break;
+        case Purpose::ImportCharacter:   // whatever the filter, the answer is a character
+            if (app_.viewport().loadCharacter(file.string(), kGltfCentimetresPerUnit)) app_.recentFiles().add(file);
+            break;
         case Purpose::ExportClip:
         case Purpose::ExportTimeline:
             if (file.extension().empty()) file += ".glb";
@@ -220,7 +223,7 @@ void FileMenu::drawExportOptions() {
     if (!ImGui::BeginPopupModal(kExport, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
     const bool clip = exporting_ == Purpose::ExportClip;
     ImGui::Text("%s", clip ? "Export the shown clip" : "Export the whole timeline");
-    app_.drawExportOptions();
+    app_.drawExportOptions(!clip);
     if (ImGui::Button("Choose file...")) {
         const Purpose purpose = *exporting_;
         exporting_.reset();

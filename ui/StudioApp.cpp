@@ -471,8 +471,8 @@ void StudioApp::drawRightPanel() {
 
 // The shown clip came from the default model; for the timeline, it holds generated clips while the
 // default model is in use (clips do not record their model).
-bool StudioApp::defaultModelMadeShownMotion() const {
-    if (!showingTimeline_) return !shownMotionModel_.empty() && shownMotionModel_ == shippedModel_;
+bool StudioApp::defaultModelMade(bool timeline) const {
+    if (!timeline) return !showingTimeline_ && !shownMotionModel_.empty() && shownMotionModel_ == shippedModel_;
     const timeline::Timeline& t = timeline_.timeline();
     for (int i = 0; i < t.clipCount(); ++i)
         if (t.clip(i).settings) return usingDefaultModel();
@@ -519,7 +519,7 @@ bool StudioApp::exportShown(const std::filesystem::path& file) {
     return timeline_.exportMotion(track_->motion(), file, exportOptions_, c.mesh(), c.rig());
 }
 
-void StudioApp::drawExportOptions() {
+void StudioApp::drawExportOptions(bool timeline) {
     ImGui::Checkbox("metres", &exportMetres_);
     tooltip("Write lengths in metres (Blender, glTF's unit); off: centimetres, as the model makes them.");
     ImGui::SameLine();
@@ -531,7 +531,7 @@ void StudioApp::drawExportOptions() {
     ImGui::Checkbox("plant feet", &exportOptions_.footSkateCleanup);
     tooltip("Foot-skate cleanup: while an ankle touches the floor it is held where the contact began, the legs "
             "solved by two-bone IK and eased out over 4 frames, so feet do not slide.");
-    if (track_ && defaultModelMadeShownMotion()) {
+    if (track_ && defaultModelMade(timeline)) {
         ImGui::TextWrapped("%s", kDefaultModelLicenceShort);
         tooltip(kDefaultModelLicenceNote);
     }
@@ -549,7 +549,7 @@ void StudioApp::drawProjectSection() {
     ImGui::BeginDisabled(!track_);
     ImGui::SetNextItemWidth(-1);
     ImGui::InputTextWithHint("##export", "out.glb or out.bvh", exportPath_, sizeof exportPath_);
-    drawExportOptions();
+    drawExportOptions(showingTimeline_);
     if (ImGui::Button(showingTimeline_ ? "Export timeline" : "Export this clip") && viewport_.character() && track_) exportShown(exportPath_);
     ImGui::EndDisabled();
 }

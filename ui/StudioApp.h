@@ -67,8 +67,9 @@ public:
     bool canExportTimeline() const;
     bool exportClip(const std::filesystem::path& file);
     bool exportTimeline(const std::filesystem::path& file);
-    // The export options (units, in place, plant feet) as controls in the current ImGui window.
-    void drawExportOptions();
+    // The export options (units, in place, plant feet) as controls in the current ImGui window, and
+    // the default model's licence note when it made what is exported (timeline: the rendered timeline).
+    void drawExportOptions(bool timeline);
     // The File menu: what its items and shortcuts do, its dialogs and the window title.
     FileMenu& fileMenu() { return fileMenu_; }
     // Files opened and saved, for Open Recent (saved with the settings).
@@ -115,7 +116,7 @@ private:
     void drawHelpMenu();
     void drawHelpWindows();
     void drawFirstRunHint();
-    bool defaultModelMadeShownMotion() const;
+    bool defaultModelMade(bool timeline) const;
     void drawLeftPanel();
     void drawRightPanel();
     void drawBottomPanel();
