@@ -21,6 +21,7 @@
 #include "ImGuiDriver.h"
 #include "TestData.h"
 #include "engine/SyntheticMotion.h"
+#include "engine/motion/Bvh.h"
 #include "engine/timeline/ProjectFile.h"
 #include "ui/FileMenu.h"
 
@@ -63,6 +64,16 @@ ImVec2 replaceButton() {
     const ImGuiStyle& style = ImGui::GetStyle();
     const float y = w->Pos.y + w->TitleBarHeight() + style.WindowPadding.y + 2.0f * ImGui::GetTextLineHeightWithSpacing() +
                     ImGui::GetFrameHeight() * 0.5f;
+    return ImVec2(w->Pos.x + style.WindowPadding.x + style.FramePadding.x + 4.0f, y);
+}
+
+// Where the export options' "Choose file..." button is: under the title line and the options row.
+ImVec2 chooseFileButton() {
+    const ImGuiWindow* w = ImGui::FindWindowByName("Export###file-menu-export");
+    if (!w) return ImVec2(-1, -1);
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float y = w->Pos.y + w->TitleBarHeight() + style.WindowPadding.y + ImGui::GetTextLineHeightWithSpacing() +
+                    ImGui::GetFrameHeightWithSpacing() + ImGui::GetFrameHeight() * 0.5f;
     return ImVec2(w->Pos.x + style.WindowPadding.x + style.FramePadding.x + 4.0f, y);
 }
 
@@ -176,6 +187,47 @@ TEST(FileMenu, OpenSaveAsAndOpenRecentThroughTheInAppBrowser) {
     test::ImGuiDriver input;
     StudioApp again(StudioOptions{{}, 1, settings});
     ASSERT_EQ(again.recentFiles().files().size(), 1u) << "the recent list survives a restart";
+}
+
+// Export clip... (Ctrl+Shift+E) and Export timeline... (Ctrl+E): the options, "Choose file...", a
+// name typed into the in-app browser; the files written are a BVH and a glb.
+TEST(FileMenu, ExportsTheClipAndTheTimelineThroughTheInAppBrowser) {
+    test::HeadlessGl gl;
+    if (!gl.ok()) GTEST_SKIP() << gl.error();
+    ::setenv("MOMASK_FILE_DIALOG", "inapp", 1);
+    const fs::path dir = fs::weakly_canonical(test::scratchDir());
+    motion::writeBvh(test::walkingMotion(test::bandaiLikeCharacter(), 90, 30.0f), dir / "walk.bvh");
+    test::ImGuiDriver input;
+    StudioApp app(StudioOptions{{}, 1, {}});
+    Harness ui(input, app);
+    ASSERT_TRUE(app.openBvh((dir / "walk.bvh").string()));
+    ui.frames(2);
+    EXPECT_FALSE(app.canExportTimeline()) << "nothing on the timeline yet";
+
+    ui.press(GLFW_KEY_E, true, true);
+    ui.frames(2);
+    ui.click(chooseFileButton());
+    ASSERT_TRUE(app.fileMenu().chooser().browser().isOpen()) << "Choose file... opens the browser";
+    EXPECT_EQ(app.fileMenu().chooser().browser().model()->folder(), dir) << "beside the last file opened";
+    ui.frames(2);
+    ui.type("walk-out.bvh");
+    ui.press(GLFW_KEY_ENTER);
+    ASSERT_TRUE(fs::exists(dir / "walk-out.bvh")) << app.notifications().recent().back().second;
+    EXPECT_EQ(motion::readBvh(dir / "walk-out.bvh").frameCount(), 90);
+
+    TimelineAction add;
+    add.kind = TimelineAction::Kind::AddCurrent;
+    app.handleTimelineAction(add);
+    ASSERT_TRUE(app.canExportTimeline());
+    ui.press(GLFW_KEY_E, true);
+    ui.frames(2);
+    ui.click(chooseFileButton());
+    ASSERT_TRUE(app.fileMenu().chooser().browser().isOpen());
+    ui.frames(2);
+    ui.type("timeline");
+    ui.press(GLFW_KEY_ENTER);
+    ASSERT_TRUE(fs::exists(dir / "timeline.glb")) << "the glb filter's extension is added";
+    EXPECT_EQ(readText(dir / "timeline.glb").substr(0, 4), "glTF");
 }
 
 }  // namespace
