@@ -223,7 +223,7 @@ void FileMenu::drawExportOptions() {
     if (!ImGui::BeginPopupModal(kExport, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
     const bool clip = exporting_ == Purpose::ExportClip;
     ImGui::Text("%s", clip ? "Export the shown clip" : "Export the whole timeline");
-    app_.drawExportOptions();
+    app_.drawExportOptions(!clip);
     if (ImGui::Button("Choose file...")) {
         const Purpose purpose = *exporting_;
         exporting_.reset();
