@@ -130,7 +130,7 @@ std::optional<FileDialogAnswer> FileBrowser::draw() {
         focusField_ = enter;   // Enter let go of the field: back to it next frame, to keep typing
     }
     if (!request.filters.empty()) {
-        ImGui::SetNextItemWidth(ImGui::GetFontSize() * 16.0f);
+        ImGui::SetNextItemWidth(ImGui::GetFontSize() * 30.0f);   // wide enough for "Name (*.a *.b *.c *.d)"
         if (ImGui::BeginCombo("Filter", request.filters[model_->filter()].label().c_str())) {
             for (size_t i = 0; i < request.filters.size(); ++i)
                 if (ImGui::Selectable(request.filters[i].label().c_str(), static_cast<int>(i) == model_->filter()))

@@ -20,6 +20,7 @@ const FileFilter kBvhFilter{"BVH motion", {".bvh"}};
 const FileFilter kCharacterFilter{"glTF character", {".glb", ".gltf"}};
 const FileFilter kGlbFilter{"glTF binary", {".glb"}};
 const FileFilter kAllFilter{"All files", {}};
+const FileFilter kOpenableFilter{"Projects, motions, characters", {".momask", ".bvh", ".glb", ".gltf"}};   // what Open... opens
 constexpr float kGltfCentimetresPerUnit = 100.0f;   // glTF lengths are metres
 
 std::string lowerExtension(const fs::path& file) {
@@ -88,7 +89,7 @@ void FileMenu::run(Command command) {
     switch (command) {
         case Command::New: guard(Guarded::New); break;
         case Command::Open:   // asks about unsaved changes once the answer is a project (open())
-            choose(Purpose::Open, request(FileDialogMode::Open, "Open", {kProjectFilter, kBvhFilter, kCharacterFilter, kAllFilter}, startFolder()));
+            choose(Purpose::Open, request(FileDialogMode::Open, "Open", {kOpenableFilter, kProjectFilter, kBvhFilter, kCharacterFilter, kAllFilter}, startFolder()));
             break;
         case Command::Save: save(); break;
         case Command::SaveAs: {
