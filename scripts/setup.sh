@@ -11,7 +11,7 @@ packages=(
   libsentencepiece-dev
   wordnet-dev wordnet-base                  # WordNet 3.0: prompts reworded into the words the model learnt
   libglfw3-dev libimgui-dev libglm-dev libtinygltf-dev libstb-dev nlohmann-json3-dev libcli11-dev
-  libdbus-1-dev                             # the desktop portal's file chooser (ui/PortalFileChooser)
+  libdbus-1-dev dbus-daemon                 # the desktop portal's file chooser (ui/PortalFileChooser); its tests run a private bus
   libgtest-dev
   clang-14 libclang-rt-14-dev               # libFuzzer + ASan/UBSan for the readers' fuzz harnesses (scripts/fuzz.sh)
   xvfb xauth libgl1-mesa-dri mesa-utils      # headless rendering for the app's tests
