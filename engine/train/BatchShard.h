@@ -4,6 +4,10 @@
 // ranks * B rows that a one-process run with batch size ranks * B makes for step s; rank r takes
 // rows [r B, (r + 1) B) of it. A one-process run is the shard {0, 1}: the whole batch.
 #include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/util/Error.h"
 
 namespace momask::train {
 
@@ -14,5 +18,16 @@ struct BatchShard {
     int globalRows(int perRank) const { return perRank * ranks; }
     int64_t firstRow(int perRank) const { return static_cast<int64_t>(rank) * perRank; }
 };
+
+// Rows [first, first + count) of a batch's per-row list (captions, clip indices). Throws
+// momask::Error naming `what` unless they lie within its rows and count > 0.
+template <typename T>
+std::vector<T> shardRows(const std::vector<T>& rows, int64_t first, int64_t count, const char* what) {
+    const auto size = static_cast<int64_t>(rows.size());
+    if (first < 0 || count <= 0 || first + count > size)
+        throw Error(std::string(what) + ": rows [" + std::to_string(first) + ", " + std::to_string(first + count) +
+                    ") of a batch of " + std::to_string(size));
+    return {rows.begin() + first, rows.begin() + first + count};
+}
 
 }  // namespace momask::train

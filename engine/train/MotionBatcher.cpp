@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "engine/train/BatchShard.h"
 #include "engine/util/Error.h"
 
 namespace momask::train {
@@ -103,15 +104,11 @@ MotionBatch MotionBatcher::batch(int64_t index, int batchSize) const {
 }
 
 MotionBatch shardOf(const MotionBatch& batch, int64_t first, int64_t count) {
-    const int64_t rows = batch.lengths.size(0);
-    if (first < 0 || count <= 0 || first + count > rows)
-        throw Error("batcher: rows [" + std::to_string(first) + ", " + std::to_string(first + count) + ") of a batch of " +
-                    std::to_string(rows));
     MotionBatch shard;
+    shard.captions = shardRows(batch.captions, first, count, "batcher");
+    shard.clips = shardRows(batch.clips, first, count, "batcher");
     shard.features = batch.features.narrow(0, first, count);
     shard.lengths = batch.lengths.narrow(0, first, count);
-    shard.captions.assign(batch.captions.begin() + first, batch.captions.begin() + first + count);
-    shard.clips.assign(batch.clips.begin() + first, batch.clips.begin() + first + count);
     return shard;
 }
 

@@ -9,6 +9,7 @@
 #include <numeric>
 #include <thread>
 
+#include "engine/train/BatchShard.h"
 #include "engine/data/CaptionDrafter.h"
 #include "engine/data/IrrelevantDetail.h"
 #include "engine/data/StableHash.h"
@@ -203,14 +204,10 @@ std::map<std::string, double> TokenCrops::contentShares() const {
 }
 
 TokenBatch shardOf(const TokenBatch& batch, int64_t first, int64_t count) {
-    const int64_t rows = batch.latentLengths.size(0);
-    if (first < 0 || count <= 0 || first + count > rows)
-        throw Error("token crops: rows [" + std::to_string(first) + ", " + std::to_string(first + count) + ") of a batch of " +
-                    std::to_string(rows));
     TokenBatch shard;
+    shard.captions = shardRows(batch.captions, first, count, "token crops");
     shard.tokens = batch.tokens.narrow(0, first, count);
     shard.latentLengths = batch.latentLengths.narrow(0, first, count);
-    shard.captions.assign(batch.captions.begin() + first, batch.captions.begin() + first + count);
     return shard;
 }
 
