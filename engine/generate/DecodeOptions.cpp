@@ -1,5 +1,6 @@
 #include "engine/generate/DecodeOptions.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -19,6 +20,11 @@ void DecodeOptions::validate() const {
     if (!(topKRatio >= 0.0 && topKRatio < 1.0)) {
         throw Error("decode option 'top_k_ratio': must be in [0, 1), got " + std::to_string(topKRatio));
     }
+}
+
+int64_t topKCodes(double topKRatio, int64_t codebookSize) {
+    return std::clamp<int64_t>(static_cast<int64_t>(std::ceil((1.0 - topKRatio) * static_cast<double>(codebookSize))), 1,
+                               codebookSize);
 }
 
 }  // namespace momask::generate

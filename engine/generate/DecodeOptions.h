@@ -16,6 +16,9 @@ struct DecodeOptions {
     void validate() const;  // throws momask::Error naming the option
 };
 
+// Codes the top-k filter keeps per slot: ceil((1 - topKRatio) K), at least 1 and at most K.
+int64_t topKCodes(double topKRatio, int64_t codebookSize);
+
 enum class DecodeStatus { Completed, Cancelled };
 
 }  // namespace momask::generate

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <iterator>
 #include <limits>
 
+#include "engine/generate/DecodeOptions.h"
 #include "engine/model/EvalModeScope.h"
 #include "engine/model/SlotMask.h"
 #include "engine/util/Error.h"
@@ -32,8 +32,7 @@ double runSteps(model::MaskedTransformer& t, torch::Tensor features, torch::Tens
     const torch::Tensor valid = model::validSlotMask(config.layout, torch::full({batch}, latent, torch::kInt64));
     const torch::Tensor tokens = torch::full({batch, config.layout.totalSlots()}, config.maskId(), torch::kInt64)
                                      .masked_fill_(valid.logical_not(), config.padId());
-    const int64_t topK = std::clamp<int64_t>(
-        static_cast<int64_t>(std::ceil((1.0 - shape.topKRatio) * static_cast<double>(codebook))), 1, codebook);
+    const int64_t topK = topKCodes(shape.topKRatio, codebook);
     // The guided context is [unconditional B rows; conditional B rows] (MaskedTransformer::encodeGuidedText).
     const auto encode = [&] { return t->encodeGuidedText(features, padding); };
 

@@ -106,8 +106,7 @@ DecodeResult MaskedDecoder::decode(const DecodeRequest& request, const ProgressC
             model_->encodeGuidedText(request.textFeatures.to(device), request.textPadding.to(device));
         torch::Generator generator = at::detail::createCPUGenerator(options_.seed);
         const std::vector<double> times = model::decodingTimes(options_.steps);
-        const int64_t topK = std::clamp<int64_t>(
-            static_cast<int64_t>(std::ceil((1.0 - options_.topKRatio) * static_cast<double>(codebook))), 1, codebook);
+        const int64_t topK = topKCodes(options_.topKRatio, codebook);
 
         torch::Tensor remask = freeSlots;  // t = 0: k = Nv, every free slot
         for (int step = 0; step < options_.steps; ++step) {
