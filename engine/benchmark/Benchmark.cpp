@@ -6,14 +6,13 @@
 #include "engine/benchmark/EmbeddingMetrics.h"
 #include "engine/train/MotionBatcher.h"
 #include "engine/util/Error.h"
+#include "engine/util/SecondsSince.h"
 
 namespace momask::benchmark {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 uint64_t mix(uint64_t seed, uint64_t a, uint64_t b = 0) {
     uint64_t x = seed ^ (a * 0x9E3779B97F4A7C15ull) ^ (b * 0xC2B2AE3D27D4EB4Full);

@@ -5,14 +5,6 @@
 
 namespace momask::model {
 
-namespace {
-
-Error fieldError(const std::string& where, const std::string& field, const std::string& why) {
-    return Error(where + ": field '" + field + "': " + why);
-}
-
-}  // namespace
-
 void EvaluatorConfig::validate(const std::string& where) const {
     const auto positive = [&](int value, const char* field) {
         if (value <= 0) throw fieldError(where, field, "must be positive, got " + std::to_string(value));

@@ -2,6 +2,7 @@
 // Strict reading of one JSON config object: every read names the field on error, and
 // rejectUnknown() refuses keys nobody read (a typo in a config must not pass silently).
 // Errors read "WHERE: field 'KEY': WHY".
+#include <cmath>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -12,6 +13,14 @@
 #include "engine/util/Error.h"
 
 namespace momask::model {
+
+// The error of one config field: "WHERE: field 'KEY': WHY".
+inline Error fieldError(const std::string& where, const std::string& field, const std::string& why) {
+    return Error(where + ": field '" + field + "': " + why);
+}
+
+// JSON has no NaN: a value that is not finite is written as null, which stands for "none".
+inline nlohmann::json numberOrNull(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr); }
 
 class JsonFields {
 public:
@@ -54,7 +63,7 @@ public:
     }
 
     Error error(const std::string& key, const std::string& why) const {
-        return Error(where_ + ": field '" + key + "': " + why);
+        return fieldError(where_, key, why);
     }
 
 private:

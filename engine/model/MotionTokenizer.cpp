@@ -10,7 +10,7 @@ namespace momask::model {
 
 namespace {
 
-const char* kWhere = "MotionTokenizer";
+const char* kTokenizerWhere = "MotionTokenizer";
 
 QuantizerOptions quantizerOptions(const TokenizerConfig& c) {
     QuantizerOptions q;
@@ -41,18 +41,18 @@ MotionTokenizerImpl::MotionTokenizerImpl(TokenizerConfig config) : config_(std::
 
 void MotionTokenizerImpl::checkInput(const torch::Tensor& features, const torch::Tensor& frameLengths) const {
     if (features.dim() != 3 || features.size(2) != config_.featureDim)
-        throw errorAt(kWhere, 0, "features must be [B, T, " + std::to_string(config_.featureDim) + "], got " +
+        throw errorAt(kTokenizerWhere, 0, "features must be [B, T, " + std::to_string(config_.featureDim) + "], got " +
                                      shapeString(features.sizes()));
     const int64_t frames = features.size(1);
     if (frames % config_.frameMultiple() != 0)
-        throw errorAt(kWhere, 0, "padded length " + std::to_string(frames) + " frames is not a multiple of " +
+        throw errorAt(kTokenizerWhere, 0, "padded length " + std::to_string(frames) + " frames is not a multiple of " +
                                      std::to_string(config_.frameMultiple()));
     if (frameLengths.dim() != 1 || frameLengths.size(0) != features.size(0))
-        throw errorAt(kWhere, 0, "frame lengths must be [" + std::to_string(features.size(0)) + "], got " +
+        throw errorAt(kTokenizerWhere, 0, "frame lengths must be [" + std::to_string(features.size(0)) + "], got " +
                                      shapeString(frameLengths.sizes()));
     if (frameLengths.numel() > 0 &&
         (frameLengths.min().item<int64_t>() < config_.downFactor() || frameLengths.max().item<int64_t>() > frames))
-        throw errorAt(kWhere, 0, "frame lengths must be in [" + std::to_string(config_.downFactor()) + ", " +
+        throw errorAt(kTokenizerWhere, 0, "frame lengths must be in [" + std::to_string(config_.downFactor()) + ", " +
                                      std::to_string(frames) + "]");
 }
 
@@ -84,11 +84,11 @@ std::vector<torch::Tensor> MotionTokenizerImpl::encode(const torch::Tensor& feat
 torch::Tensor MotionTokenizerImpl::decodeLatents(const torch::Tensor& latents, const torch::Tensor& frameLengths) {
     const int64_t frames = latents.size(2) * config_.downFactor();
     if (frameLengths.dim() != 1 || frameLengths.size(0) != latents.size(0))
-        throw errorAt(kWhere, 0, "frame lengths must be [" + std::to_string(latents.size(0)) + "], got " +
+        throw errorAt(kTokenizerWhere, 0, "frame lengths must be [" + std::to_string(latents.size(0)) + "], got " +
                                      shapeString(frameLengths.sizes()));
     const auto lengths = frameLengths.to(latents.device(), torch::kLong);
     if (lengths.numel() > 0 && (lengths.min().item<int64_t>() < config_.downFactor() || lengths.max().item<int64_t>() > frames))
-        throw errorAt(kWhere, 0, "frame lengths must be in [" + std::to_string(config_.downFactor()) + ", " +
+        throw errorAt(kTokenizerWhere, 0, "frame lengths must be in [" + std::to_string(config_.downFactor()) + ", " +
                                      std::to_string(frames) + "] for these tokens");
     const auto latentLengths = torch::div(lengths, config_.downFactor(), "floor");
     const auto masked = latents * (~paddingMask(latentLengths, latents.size(2))).unsqueeze(1).to(latents.dtype());
@@ -108,13 +108,13 @@ void MotionTokenizerImpl::load(const std::filesystem::path& path) { loadModule(*
 
 torch::Tensor flattenTokens(const std::vector<torch::Tensor>& tokens, const TokenLayout& layout) {
     if (static_cast<int>(tokens.size()) != layout.scaleCount())
-        throw errorAt(kWhere, 0, "flattenTokens: " + std::to_string(tokens.size()) + " scales of tokens for a layout of " +
+        throw errorAt(kTokenizerWhere, 0, "flattenTokens: " + std::to_string(tokens.size()) + " scales of tokens for a layout of " +
                                      std::to_string(layout.scaleCount()));
     std::vector<torch::Tensor> blocks;
     for (int i = 0; i < layout.scaleCount(); ++i) {
         const auto& t = tokens[i];
         if (t.dim() != 2 || t.size(1) > layout.slots(i))
-            throw errorAt(kWhere, 0, "flattenTokens: scale " + std::to_string(i) + " tokens " + shapeString(t.sizes()) +
+            throw errorAt(kTokenizerWhere, 0, "flattenTokens: scale " + std::to_string(i) + " tokens " + shapeString(t.sizes()) +
                                          " exceed the layout's " + std::to_string(layout.slots(i)) + " slots");
         blocks.push_back(torch::constant_pad_nd(t.to(torch::kLong), {0, layout.slots(i) - t.size(1)}, -1));
     }
@@ -124,15 +124,15 @@ torch::Tensor flattenTokens(const std::vector<torch::Tensor>& tokens, const Toke
 std::vector<torch::Tensor> splitTokens(const torch::Tensor& flat, const TokenLayout& layout, int latentSteps) {
     if (latentSteps < 0) latentSteps = layout.maxLatent;
     if (flat.dim() != 2 || flat.size(1) != layout.totalSlots())
-        throw errorAt(kWhere, 0, "splitTokens: expected [B, " + std::to_string(layout.totalSlots()) + "], got " +
+        throw errorAt(kTokenizerWhere, 0, "splitTokens: expected [B, " + std::to_string(layout.totalSlots()) + "], got " +
                                      shapeString(flat.sizes()));
     if (latentSteps > layout.maxLatent)
-        throw errorAt(kWhere, 0, "splitTokens: " + std::to_string(latentSteps) + " latent steps exceed the layout's " +
+        throw errorAt(kTokenizerWhere, 0, "splitTokens: " + std::to_string(latentSteps) + " latent steps exceed the layout's " +
                                      std::to_string(layout.maxLatent));
     std::vector<torch::Tensor> tokens;
     for (int i = 0; i < layout.scaleCount(); ++i) {
         if (latentSteps % layout.scales[i] != 0)
-            throw errorAt(kWhere, 0, "splitTokens: " + std::to_string(latentSteps) + " latent steps not divisible by scale " +
+            throw errorAt(kTokenizerWhere, 0, "splitTokens: " + std::to_string(latentSteps) + " latent steps not divisible by scale " +
                                          std::to_string(layout.scales[i]));
         const int64_t first = layout.firstSlot(i);
         tokens.push_back(flat.slice(1, first, first + latentSteps / layout.scales[i]));

@@ -13,7 +13,7 @@ namespace F = torch::nn::functional;
 
 namespace {
 
-const char* kWhere = "MultiScaleQuantizer";
+const char* kQuantizerWhere = "MultiScaleQuantizer";
 
 // `count` rows drawn at random from vectors [M, C]: without replacement when M >= count.
 torch::Tensor drawRows(const torch::Tensor& vectors, int64_t count) {
@@ -36,7 +36,7 @@ struct MultiScaleQuantizerImpl::Pass {
 
 MultiScaleQuantizerImpl::MultiScaleQuantizerImpl(QuantizerOptions options) : options_(std::move(options)) {
     if (options_.scales.empty() || options_.scales.back() != 1)
-        throw errorAt(kWhere, 0, "scales must be non-empty and end with 1");
+        throw errorAt(kQuantizerWhere, 0, "scales must be non-empty and end with 1");
     const int64_t k = options_.codebookSize, c = options_.codeDim;
     codebook_ = register_buffer("codebook", torch::zeros({k, c}));
     codeSum_ = register_buffer("code_sum", torch::zeros({k, c}));
@@ -65,15 +65,15 @@ torch::Tensor MultiScaleQuantizerImpl::upsample(const torch::Tensor& codes, int 
 MultiScaleQuantizerImpl::Pass MultiScaleQuantizerImpl::quantize(const torch::Tensor& latents,
                                                                 const torch::Tensor& latentLengths, bool training) {
     if (latents.dim() != 3 || latents.size(1) != options_.codeDim)
-        throw errorAt(kWhere, 0, "latents must be [B, " + std::to_string(options_.codeDim) + ", N], got " +
+        throw errorAt(kQuantizerWhere, 0, "latents must be [B, " + std::to_string(options_.codeDim) + ", N], got " +
                                      shapeString(latents.sizes()));
     const int64_t b = latents.size(0), c = latents.size(1), n = latents.size(2);
     if (latentLengths.dim() != 1 || latentLengths.size(0) != b)
-        throw errorAt(kWhere, 0, "latent lengths must be [" + std::to_string(b) + "], got " +
+        throw errorAt(kQuantizerWhere, 0, "latent lengths must be [" + std::to_string(b) + "], got " +
                                      shapeString(latentLengths.sizes()));
     const auto lengths = latentLengths.to(latents.device(), torch::kLong);
     if (lengths.numel() > 0 && (lengths.min().item<int64_t>() < 1 || lengths.max().item<int64_t>() > n))
-        throw errorAt(kWhere, 0, "latent lengths must be in [1, " + std::to_string(n) + "]");
+        throw errorAt(kQuantizerWhere, 0, "latent lengths must be in [1, " + std::to_string(n) + "]");
 
     Pass pass;
     torch::NoGradGuard noGrad;
@@ -85,7 +85,7 @@ MultiScaleQuantizerImpl::Pass MultiScaleQuantizerImpl::quantize(const torch::Ten
     for (size_t i = 0; i < options_.scales.size(); ++i) {
         const int s = options_.scales[i];
         if (n % s != 0)
-            throw errorAt(kWhere, 0, std::to_string(n) + " latent steps are not divisible by scale " +
+            throw errorAt(kQuantizerWhere, 0, std::to_string(n) + " latent steps are not divisible by scale " +
                                          std::to_string(s) + "; pad batches to a multiple of the coarsest scale");
         const int64_t slots = n / s;
         residual = residual * valid;
@@ -122,7 +122,7 @@ MultiScaleQuantizerImpl::Pass MultiScaleQuantizerImpl::quantize(const torch::Ten
 
 void MultiScaleQuantizerImpl::initialiseCodebook(const torch::Tensor& vectors) {
     const int64_t k = options_.codebookSize;
-    if (vectors.size(0) == 0) throw errorAt(kWhere, 0, "cannot initialise the codebook from an empty batch");
+    if (vectors.size(0) == 0) throw errorAt(kQuantizerWhere, 0, "cannot initialise the codebook from an empty batch");
     auto init = drawRows(vectors, k);
     if (vectors.size(0) < k) init = init + torch::randn_like(init) * (0.01 / std::sqrt(double(options_.codeDim)));
     codebook_.copy_(init);
@@ -170,7 +170,7 @@ std::vector<torch::Tensor> MultiScaleQuantizerImpl::encode(const torch::Tensor& 
 
 torch::Tensor MultiScaleQuantizerImpl::dequantize(const std::vector<torch::Tensor>& tokens) {
     if (tokens.empty() || tokens.size() > options_.scales.size())
-        throw errorAt(kWhere, 0, "dequantize needs 1.." + std::to_string(options_.scales.size()) +
+        throw errorAt(kQuantizerWhere, 0, "dequantize needs 1.." + std::to_string(options_.scales.size()) +
                                      " scales of tokens, got " + std::to_string(tokens.size()));
     const int64_t b = tokens[0].size(0);
     const int64_t steps = tokens[0].size(1) * options_.scales[0];
@@ -180,11 +180,11 @@ torch::Tensor MultiScaleQuantizerImpl::dequantize(const std::vector<torch::Tenso
         const int s = options_.scales[i];
         const auto& t = tokens[i];
         if (t.dim() != 2 || t.size(0) != b || t.size(1) * s != steps)
-            throw errorAt(kWhere, 0, "tokens of scale " + std::to_string(i) + " must be [" + std::to_string(b) + ", " +
+            throw errorAt(kQuantizerWhere, 0, "tokens of scale " + std::to_string(i) + " must be [" + std::to_string(b) + ", " +
                                          std::to_string(steps / s) + "], got " + shapeString(t.sizes()));
         const auto ids = t.to(codebook_.device(), torch::kLong);
         if (ids.numel() > 0 && (ids.min().item<int64_t>() < -1 || ids.max().item<int64_t>() >= options_.codebookSize))
-            throw errorAt(kWhere, 0, "tokens of scale " + std::to_string(i) + " must be in [-1, " +
+            throw errorAt(kQuantizerWhere, 0, "tokens of scale " + std::to_string(i) + " must be in [-1, " +
                                          std::to_string(options_.codebookSize) + ")");
         const auto present = (ids >= 0).unsqueeze(2).to(codebook_.dtype());   // [B, slots, 1]
         const auto codes = codebook_.index_select(0, ids.clamp_min(0).reshape({-1})).reshape({b, t.size(1), -1}) * present;

@@ -5,14 +5,6 @@
 
 namespace momask::model {
 
-namespace {
-
-Error fieldError(const std::string& where, const std::string& field, const std::string& why) {
-    return Error(where + ": field '" + field + "': " + why);
-}
-
-}  // namespace
-
 void RootRefinerConfig::validate(const std::string& where) const {
     if (featureDim < 2 + kContactDims + 4 || (featureDim - 8) % 12 != 0)
         throw fieldError(where, "feature_dim", "must be 8 + 12 J for J >= 1 joints, is " + std::to_string(featureDim));

@@ -2,15 +2,12 @@
 
 #include <algorithm>
 
+#include "engine/model/JsonFields.h"
 #include "engine/util/Error.h"
 
 namespace momask::model {
 
 namespace {
-
-Error fieldError(const std::string& where, const std::string& field, const std::string& why) {
-    return errorAt(where, 0, "field '" + field + "': " + why);
-}
 
 template <typename T>
 void readField(const nlohmann::json& json, const std::string& where, const char* field, T& out) {

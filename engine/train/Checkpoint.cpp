@@ -16,8 +16,6 @@ namespace {
 constexpr const char* kStateFile = "state.json";
 constexpr const char* kOptimizerFile = "optimizer.safetensors";
 
-// JSON has no NaN: null stands for "none".
-nlohmann::json number(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr); }
 double numberFrom(model::JsonFields& f, const std::string& key) {
     return f.has(key) && !f.get<nlohmann::json>(key).is_null() ? f.get<double>(key) : NAN;
 }
@@ -83,9 +81,9 @@ void loadOptimizer(torch::optim::AdamW& optimizer, const fs::path& path) {
 nlohmann::json CheckpointState::toJson() const {
     return {{"stage", stage},
             {"step", step},
-            {"val_loss", number(valLoss)},
+            {"val_loss", model::numberOrNull(valLoss)},
             {"val_metrics", valMetrics},
-            {"best_val_loss", number(bestValLoss)},
+            {"best_val_loss", model::numberOrNull(bestValLoss)},
             {"elapsed_seconds", elapsedSeconds},
             {"config", config},
             {"training", training}};

@@ -7,7 +7,7 @@ namespace momask::train {
 
 namespace {
 
-constexpr uint64_t kValidationSeed = 0xE7A10A7Eull;
+constexpr uint64_t kEvaluatorValidationSeed = 0xE7A10A7Eull;
 
 BatcherOptions cropOptions(const model::EvaluatorConfig& config, const TrainingOptions& options, uint64_t seed) {
     BatcherOptions b;
@@ -24,10 +24,10 @@ EvaluatorTrainer::EvaluatorTrainer(const model::EvaluatorConfig& config, model::
                                    const TrainingData& data, const TrainingOptions& options)
     : evaluator_(config, std::move(tokenizer)),
       train_(data.train, cropOptions(config, options, options.seed), "train"),
-      val_(data.val, cropOptions(config, options, options.seed ^ kValidationSeed), "val"),
+      val_(data.val, cropOptions(config, options, options.seed ^ kEvaluatorValidationSeed), "val"),
       batchSize_(options.batchSize),
       validationBatches_(options.validationBatches),
-      validationSeed_(options.seed ^ kValidationSeed) {
+      validationSeed_(options.seed ^ kEvaluatorValidationSeed) {
     if (data.train.layout.dim() < config.motionDim)
         throw Error("evaluator config: field 'motion_dim': " + std::to_string(config.motionDim) + " exceeds the features' " +
                     std::to_string(data.train.layout.dim()) + " dims");

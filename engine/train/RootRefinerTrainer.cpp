@@ -10,7 +10,7 @@ namespace momask::train {
 
 namespace {
 
-constexpr uint64_t kValidationSeed = 0x6E0F1E5ull;
+constexpr uint64_t kRootRefinerValidationSeed = 0x6E0F1E5ull;
 
 BatcherOptions windowOptions(const model::RootRefinerConfig& config, const TrainingOptions& options, uint64_t seed) {
     BatcherOptions b;
@@ -41,7 +41,7 @@ RootRefinerTrainer::RootRefinerTrainer(const model::RootRefinerConfig& config, c
     : data_(data),
       refiner_(config),
       train_(data.train, windowOptions(config, options, options.seed), "train"),
-      val_(data.val, windowOptions(config, options, options.seed ^ kValidationSeed), "val"),
+      val_(data.val, windowOptions(config, options, options.seed ^ kRootRefinerValidationSeed), "val"),
       batchSize_(options.batchSize),
       validationBatches_(options.validationBatches) {
     if (data.train.layout.dim() != config.featureDim)

@@ -9,7 +9,7 @@ namespace momask::train {
 
 namespace {
 
-constexpr uint64_t kValidationSeed = 0x5EED0FA1ull;
+constexpr uint64_t kTokenizerValidationSeed = 0x5EED0FA1ull;
 
 }  // namespace
 
@@ -29,7 +29,7 @@ TokenizerTrainer::TokenizerTrainer(const model::TokenizerConfig& config, const T
       tokenizer_(config),
       loss_(config),
       train_(data.train, tokenizerBatcherOptions(config, options, options.seed), "train"),
-      val_(data.val, tokenizerBatcherOptions(config, options, options.seed ^ kValidationSeed), "val"),
+      val_(data.val, tokenizerBatcherOptions(config, options, options.seed ^ kTokenizerValidationSeed), "val"),
       batchSize_(options.batchSize),
       validationBatches_(options.validationBatches) {}
 

@@ -8,9 +8,11 @@
 #include <memory>
 #include <optional>
 
+#include "engine/model/JsonFields.h"
 #include "engine/train/Checkpoint.h"
 #include "engine/train/DataParallel.h"
 #include "engine/util/Error.h"
+#include "engine/util/SecondsSince.h"
 
 namespace momask::train {
 
@@ -19,10 +21,6 @@ namespace fs = std::filesystem;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
-
-nlohmann::json number(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr); }
 
 void setTraining(const std::vector<NamedModule>& modules, bool on) {
     for (const auto& item : modules) item.second->train(on);
@@ -230,7 +228,7 @@ TrainingResult TrainingLoop::run(TrainingTask& task) {
         if (lead) saveCheckpoint(result.latest, modules, &optimizer, state);
         checkpointStep = step;
 
-        nlohmann::json record = {{"step", step}, {"val_loss", number(validation.loss)}};
+        nlohmann::json record = {{"step", step}, {"val_loss", model::numberOrNull(validation.loss)}};
         for (const auto& [name, value] : validation.metrics) record["val_" + name] = value;
         if (log) log->write(record);
         progress.valLoss = validation.loss;

@@ -10,14 +10,10 @@ namespace momask::train {
 
 namespace {
 
-Error fieldError(const std::string& where, const std::string& field, const std::string& why) {
-    return Error(where + ": field '" + field + "': " + why);
-}
-
 LearningRateDecay decayFromName(const std::string& name, const std::string& where) {
     for (LearningRateDecay d : {LearningRateDecay::Cosine, LearningRateDecay::Step, LearningRateDecay::Constant})
         if (name == decayName(d)) return d;
-    throw fieldError(where, "decay", "unknown schedule '" + name + "' (cosine, step or constant)");
+    throw model::fieldError(where, "decay", "unknown schedule '" + name + "' (cosine, step or constant)");
 }
 
 }  // namespace
@@ -32,27 +28,27 @@ const char* decayName(LearningRateDecay decay) {
 }
 
 void TrainingOptions::validate(const std::string& where) const {
-    if (steps <= 0) throw fieldError(where, "steps", "must be positive");
-    if (batchSize <= 0) throw fieldError(where, "batch_size", "must be positive");
-    if (minFrames <= 0) throw fieldError(where, "min_frames", "must be positive");
-    if (!(learningRate > 0)) throw fieldError(where, "learning_rate", "must be > 0");
-    if (!(beta1 >= 0 && beta1 < 1)) throw fieldError(where, "beta1", "must be in [0, 1)");
-    if (!(beta2 >= 0 && beta2 < 1)) throw fieldError(where, "beta2", "must be in [0, 1)");
-    if (!(weightDecay >= 0)) throw fieldError(where, "weight_decay", "must be >= 0");
-    if (warmupSteps < 0) throw fieldError(where, "warmup_steps", "must be >= 0");
+    if (steps <= 0) throw model::fieldError(where, "steps", "must be positive");
+    if (batchSize <= 0) throw model::fieldError(where, "batch_size", "must be positive");
+    if (minFrames <= 0) throw model::fieldError(where, "min_frames", "must be positive");
+    if (!(learningRate > 0)) throw model::fieldError(where, "learning_rate", "must be > 0");
+    if (!(beta1 >= 0 && beta1 < 1)) throw model::fieldError(where, "beta1", "must be in [0, 1)");
+    if (!(beta2 >= 0 && beta2 < 1)) throw model::fieldError(where, "beta2", "must be in [0, 1)");
+    if (!(weightDecay >= 0)) throw model::fieldError(where, "weight_decay", "must be >= 0");
+    if (warmupSteps < 0) throw model::fieldError(where, "warmup_steps", "must be >= 0");
     for (size_t i = 0; i < milestones.size(); ++i) {
-        if (!(milestones[i] > 0 && milestones[i] < 1)) throw fieldError(where, "milestones", "every entry must be in (0, 1)");
-        if (i > 0 && !(milestones[i] > milestones[i - 1])) throw fieldError(where, "milestones", "must be ascending");
+        if (!(milestones[i] > 0 && milestones[i] < 1)) throw model::fieldError(where, "milestones", "every entry must be in (0, 1)");
+        if (i > 0 && !(milestones[i] > milestones[i - 1])) throw model::fieldError(where, "milestones", "must be ascending");
     }
-    if (!(gamma > 0 && gamma <= 1)) throw fieldError(where, "gamma", "must be in (0, 1]");
+    if (!(gamma > 0 && gamma <= 1)) throw model::fieldError(where, "gamma", "must be in (0, 1]");
     if (!(finalLearningRateFactor >= 0 && finalLearningRateFactor <= 1))
-        throw fieldError(where, "final_learning_rate_factor", "must be in [0, 1]");
-    if (!(gradientClip >= 0)) throw fieldError(where, "gradient_clip", "must be >= 0 (0 = off)");
-    if (logEvery <= 0) throw fieldError(where, "log_every", "must be positive");
-    if (validateEvery <= 0) throw fieldError(where, "validate_every", "must be positive");
-    if (validationBatches <= 0) throw fieldError(where, "validation_batches", "must be positive");
-    if (!(minutes >= 0)) throw fieldError(where, "minutes", "must be >= 0 (0 = no limit)");
-    if (threads <= 0) throw fieldError(where, "threads", "must be positive");
+        throw model::fieldError(where, "final_learning_rate_factor", "must be in [0, 1]");
+    if (!(gradientClip >= 0)) throw model::fieldError(where, "gradient_clip", "must be >= 0 (0 = off)");
+    if (logEvery <= 0) throw model::fieldError(where, "log_every", "must be positive");
+    if (validateEvery <= 0) throw model::fieldError(where, "validate_every", "must be positive");
+    if (validationBatches <= 0) throw model::fieldError(where, "validation_batches", "must be positive");
+    if (!(minutes >= 0)) throw model::fieldError(where, "minutes", "must be >= 0 (0 = no limit)");
+    if (threads <= 0) throw model::fieldError(where, "threads", "must be positive");
 }
 
 nlohmann::json TrainingOptions::toJson() const {

@@ -25,6 +25,7 @@
 #include "engine/train/TokenizerTrainer.h"
 #include "engine/train/TransformerTrainer.h"
 #include "engine/util/Error.h"
+#include "engine/util/SecondsSince.h"
 
 namespace momask::train {
 
@@ -49,10 +50,6 @@ void note(std::FILE* console, const char* format, ...) {
     std::vfprintf(console, format, args);
     va_end(args);
     std::fputc('\n', console);
-}
-
-double secondsSince(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 void checkSections(const json& overrides, const std::set<std::string>& known, Stage stage) {

@@ -11,7 +11,7 @@ namespace momask::train {
 
 namespace {
 
-constexpr uint64_t kValidationSeed = 0x7A11DA7Eull, kReplaySeed = 0x2E9E1A75ull;
+constexpr uint64_t kTransformerValidationSeed = 0x7A11DA7Eull, kReplaySeed = 0x2E9E1A75ull;
 
 void requireMatch(bool same, const std::string& field, const std::string& what) {
     if (!same) throw Error("transformer config: field '" + field + "': must equal " + what);
@@ -32,11 +32,11 @@ TransformerTrainer::TransformerTrainer(const model::TransformerConfig& config, m
       tokenizer_(frozen(std::move(tokenizer))),
       textEncoder_(std::move(textEncoder)),
       train_(data.train, tokenizerBatcherOptions(tokenizer_->config(), options, options.seed), "train"),
-      val_(data.val, tokenizerBatcherOptions(tokenizer_->config(), options, options.seed ^ kValidationSeed), "val"),
+      val_(data.val, tokenizerBatcherOptions(tokenizer_->config(), options, options.seed ^ kTransformerValidationSeed), "val"),
       batchSize_(options.batchSize),
       validationBatches_(options.validationBatches),
       crops_(crops),
-      validationSeed_(options.seed ^ kValidationSeed) {
+      validationSeed_(options.seed ^ kTransformerValidationSeed) {
     if ((crops.train == nullptr) != (crops.val == nullptr)) throw Error("transformer trainer: give both train and val crops, or neither");
     if (crops.train && replay.clips) throw Error("transformer trainer: replay is not available with token crops");
     const model::TokenizerConfig& t = tokenizer_->config();
