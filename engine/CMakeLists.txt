@@ -48,8 +48,6 @@ if(MOMASK_MODEL_SOURCES AND NOT MOMASK_FUZZ)
   # code, instantiated and optimised once per unit instead of once per file (the cold build's
   # largest share). The files' anonymous namespaces share a unit, so their helper names must differ.
   set_target_properties(momask_model PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
-  # The one file that includes c10d, with a macro that must come before its headers: its own unit.
-  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/train/DataParallel.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
   # The sentencepiece module (see BUILD-NOTES): executables that dlopen it need -z nocopyreloc.
   target_link_options(momask_model INTERFACE -Wl,-z,nocopyreloc)
 endif()
