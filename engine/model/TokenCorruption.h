@@ -9,14 +9,9 @@
 
 #include <cstdint>
 
-namespace momask::model {
+#include "engine/model/CorruptionConfig.h"
 
-struct CorruptionConfig {
-    double randomCodeProb = 0.1;     // on M: uniform random code (spec 0.1)
-    double maskProb = 0.88;          // on M, of the rest: MASK (spec 0.88 -> 79.2 % of M overall)
-    double perturbProb = 0.1;        // valid slots outside M: random code, no loss (cfg pert_prob 0.1)
-    double conditionDropProb = 0.1;  // per sample: zero the text features (cfg cond_drop_prob 0.1)
-};
+namespace momask::model {
 
 struct CorruptedTokens {
     torch::Tensor inputs;         // [B, S] int64: the transformer input

@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "engine/model/TokenCorruption.h"
+#include "engine/model/CorruptionConfig.h"
 #include "engine/model/TokenLayout.h"
 
 namespace momask::model {
