@@ -273,9 +273,8 @@ void StudioApp::pollGeneration() {
                           variants_.size() == 1 ? "" : "s", variants_.empty() ? 0.0 : variants_[0].motion.durationSeconds(),
                           result->timings.totalMs());
             notifications_.push(Notifications::Kind::Info, text);
-            if (!result->readings.empty() && !result->readings.front().swaps.empty())
-                notifications_.push(Notifications::Kind::Info, "Read " + lexicon::swapList(result->readings.front().swaps) +
-                                                                   " (words the model's captions did not have)");
+            const std::string note = result->readings.empty() ? "" : lexicon::readingNote(result->readings.front());
+            if (!note.empty()) notifications_.push(Notifications::Kind::Info, "Prompt " + note);
         }
     } else if (state == generate::JobState::Failed) {
         notifications_.push(Notifications::Kind::Error, "Generation failed: " + job_.error());

@@ -38,7 +38,7 @@ namespace fs = std::filesystem;
 struct EvalPromptsArgs {
     std::string checks, model, report, json, bvhDir;
     int samples = 3, threads = 0;
-    bool noRefine = false, noPlantFeet = false, literal = false;
+    bool noRefine = false, noPlantFeet = false, literal = false, noCondense = false;
     generate::DecodeOptions decoding;
 };
 
@@ -82,7 +82,7 @@ void runPrompts(const EvalPromptsArgs& a) {
     std::ostringstream md;
     md << "| # | prompt | s | expected | obeyed | measured (first failing criterion, or sample 1) |\n"
        << "|---|---|---|---|---|---|\n";
-    int obeyedMotions = 0, fullPrompts = 0, motions = 0, reworded = 0;
+    int obeyedMotions = 0, fullPrompts = 0, motions = 0, reworded = 0, condensed = 0;
     bool refined = false, planted = false;
     eval::CategoryTallies tallies;
     nlohmann::json jsonChecks = nlohmann::json::array();
@@ -97,6 +97,7 @@ void runPrompts(const EvalPromptsArgs& a) {
         request.options.refine = !a.noRefine;
         request.options.plantFeet = !a.noPlantFeet;
         request.options.rewordPrompts = !a.literal;
+        request.options.condensePrompts = !a.literal && !a.noCondense;
         const generate::GenerationResult result = generator.generate(request);
         refined = refined || result.refined;
         planted = planted || result.feetPlanted;
@@ -130,7 +131,9 @@ void runPrompts(const EvalPromptsArgs& a) {
                     check.category.empty() ? "" : ("  [" + check.category + "]").c_str());
         const lexicon::Rewording& reading = result.readings.front();
         reworded += !reading.swaps.empty();
-        if (!reading.swaps.empty()) std::printf("      read as: %s\n", lexicon::swapList(reading.swaps).c_str());
+        condensed += !reading.dropped.empty();
+        const std::string note = lexicon::readingNote(reading);
+        if (!note.empty()) std::printf("      %s\n", note.c_str());
         std::fputs(failures.c_str(), stdout);
         std::fflush(stdout);
         obeyedMotions += obeyed;
@@ -147,12 +150,13 @@ void runPrompts(const EvalPromptsArgs& a) {
                               {"obeyed", obeyed},
                               {"read_as", reading.text},
                               {"swaps", lexicon::swapList(reading.swaps)},
+                              {"dropped", reading.dropped},
                               {"samples", jsonSamples}});
     }
     char summary[256];
     std::snprintf(summary, sizeof summary,
-                  "%d of %d motions obey their prompt (%.0f %%); %d of %zu prompts obeyed by every sample; %d prompts reworded",
-                  obeyedMotions, motions, 100.0 * obeyedMotions / motions, fullPrompts, checks.size(), reworded);
+                  "%d of %d motions obey their prompt (%.0f %%); %d of %zu prompts obeyed by every sample; %d prompts condensed, %d reworded",
+                  obeyedMotions, motions, 100.0 * obeyedMotions / motions, fullPrompts, checks.size(), condensed, reworded);
     const std::string categories = tallies.table();
     std::printf("\n%s\n%s\n", categories.c_str(), summary);
     if (!a.report.empty()) {
@@ -162,6 +166,7 @@ void runPrompts(const EvalPromptsArgs& a) {
             << (refined ? ", root refiner applied" : ", no root refiner")
             << (planted ? ", feet planted" : ", feet not planted")
             << (a.literal ? ", prompts as written" : loaded->reworder() ? ", prompts reworded into the captions' words" : ", no caption words (prompts as written)")
+            << (a.literal || a.noCondense ? "" : ", condensed to what they say about the body")
             << ".\n\n"
             << md.str() << "\n" << categories << "\n" << summary << ".\n";
         writeFileAtomically(a.report, doc.str());
@@ -184,6 +189,7 @@ void runPrompts(const EvalPromptsArgs& a) {
                                     {"refined", refined},
                                     {"feet_planted", planted},
                                     {"reworded", !a.literal && loaded->reworder() != nullptr},
+                                    {"condensed", !a.literal && !a.noCondense},
                                     {"motions", motions},
                                     {"obeyed", obeyedMotions},
                                     {"prompts_fully_obeyed", fullPrompts},
@@ -244,7 +250,8 @@ void addEvalCommands(CLI::App& app) {
     cmd->add_option("--threads", a.threads, "CPU threads (default: torch's)")->check(CLI::PositiveNumber);
     cmd->add_flag("--no-refine", a.noRefine, "skip the model's root refiner (judge the raw model)");
     cmd->add_flag("--no-plant-feet", a.noPlantFeet, "skip foot planting from the model's contact dims (judge the raw model)");
-    cmd->add_flag("--literal", a.literal, "prompts as written, not reworded into the words of the model's captions");
+    cmd->add_flag("--literal", a.literal, "prompts as written: nothing left out, not reworded into the words of the model's captions");
+    cmd->add_flag("--no-condense", a.noCondense, "keep the clauses and phrases that say nothing about the body");
     cmd->add_option("--report", a.report, "write the verdicts as a Markdown table here");
     cmd->add_option("--json", a.json, "write every sample's verdict and measured facts as JSON here");
     cmd->add_option("--bvh", a.bvhDir, "also write every motion here as promptI_S.bvh");

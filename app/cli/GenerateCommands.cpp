@@ -34,7 +34,7 @@ struct GenerateArgs {
     std::string prompt, out, model, device = "cpu";
     double seconds = 0.0;
     int batch = 1, threads = 0;
-    bool noRefine = false, noPlantFeet = false, literal = false;
+    bool noRefine = false, noPlantFeet = false, literal = false, noCondense = false;
     generate::DecodeOptions decoding;
 };
 
@@ -72,6 +72,7 @@ void run(const GenerateArgs& a) {
     request.options.refine = !a.noRefine;
     request.options.plantFeet = !a.noPlantFeet;
     request.options.rewordPrompts = !a.literal;
+    request.options.condensePrompts = !a.literal && !a.noCondense;
     const int frames = generator.framesFor(a.seconds);
     std::printf("%s: %d frames (%.2f s at %g fps), %d step%s, guidance %g, seed %llu%s\n", modelDir.c_str(), frames,
                 frames / loaded->fps(), static_cast<double>(loaded->fps()), a.decoding.steps, a.decoding.steps == 1 ? "" : "s",
@@ -87,9 +88,8 @@ void run(const GenerateArgs& a) {
         throw Error("cancelled after step " + std::to_string(result.stepsCompleted) + "/" + std::to_string(a.decoding.steps) +
                     "; nothing written");
 
-    if (!result.readings.front().swaps.empty())
-        std::printf("read as \"%s\" (words the model's captions lacked: %s)\n", result.readings.front().text.c_str(),
-                    lexicon::swapList(result.readings.front().swaps).c_str());
+    const std::string note = lexicon::readingNote(result.readings.front());
+    if (!note.empty()) std::printf("%s\n", note.c_str());
     for (const generate::GeneratedMotion& g : result.motions) {
         const fs::path path = outputPath(a.out, g.sample, a.batch);
         motion::writeBvh(g.motion, path);
@@ -120,7 +120,8 @@ void addGenerateCommands(CLI::App& app) {
     cmd->add_option("--threads", a.threads, "CPU threads (default: torch's)")->check(CLI::PositiveNumber);
     cmd->add_flag("--no-refine", a.noRefine, "skip the root refiner");
     cmd->add_flag("--no-plant-feet", a.noPlantFeet, "skip foot planting (feet held where the model's contact dims say they are down)");
-    cmd->add_flag("--literal", a.literal, "give the text encoder the prompt as written (no rewording into the words of the model's captions)");
+    cmd->add_flag("--literal", a.literal, "give the text encoder the prompt as written (nothing left out, no rewording into the words of the model's captions)");
+    cmd->add_flag("--no-condense", a.noCondense, "keep the clauses and phrases that say nothing about the body (the setting, the clothes)");
     cmd->callback([] { run(a); });
 }
 

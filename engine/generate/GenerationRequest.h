@@ -18,6 +18,9 @@ struct GenerationOptions {
                                 // (FootPlanter, two-bone IK on the legs), after the refiner
     bool rewordPrompts = true;  // read each prompt in the words the model's captions had, when the model
                                 // has caption_words.txt (PromptReworder.h: "hoists" -> "lifts")
+    bool condensePrompts = true;  // first leave out the clauses and phrases that say nothing about the body
+                                  // (PromptCondenser.h: "walks along a brick alley in the rain" -> "walks"),
+                                  // when WordNet's data is installed
 
     void validate() const;      // throws momask::Error naming the option
 };
@@ -63,7 +66,7 @@ struct GenerationResult {
     bool refined = false;                  // the root refiner was applied
     bool feetPlanted = false;              // the feet were planted (GenerationOptions::plantFeet)
     std::vector<lexicon::Rewording> readings;   // per prompt, what the text encoder read (GenerationOptions::
-                                                // rewordPrompts; the prompt itself, no swaps, when off)
+                                                // condensePrompts, rewordPrompts; the prompt itself when off)
     std::vector<GeneratedMotion> motions;  // prompt-major (p0 s0, p0 s1, ..., p1 s0, ...); empty when cancelled
                                            // (inpainting: the whole clip per variant)
     GenerationTimings timings;

@@ -4,9 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <utility>
 #include <string>
 
 #include "engine/generate/InpaintComposer.h"
+#include "engine/lexicon/PromptCondenser.h"
 #include "engine/timeline/FootPlanter.h"
 #include "engine/util/Error.h"
 
@@ -81,9 +83,14 @@ DecodeRequest Generator::textRequest(const std::vector<std::string>& prompts, in
     model::MotionModel& m = *model_;
     const auto start = Clock::now();
     std::vector<std::string> read;
+    const lexicon::WordNet* wordNet = options.condensePrompts ? lexicon::WordNet::instance() : nullptr;
     for (const std::string& prompt : prompts) {
-        result.readings.push_back(options.rewordPrompts && m.reworder() ? m.reworder()->reword(prompt) : lexicon::Rewording{prompt, {}});
-        read.push_back(result.readings.back().text);
+        const lexicon::Condensing condensed = wordNet ? lexicon::PromptCondenser(*wordNet).condense(prompt) : lexicon::Condensing{prompt, {}};
+        lexicon::Rewording reading = options.rewordPrompts && m.reworder() ? m.reworder()->reword(condensed.text)
+                                                                           : lexicon::Rewording{condensed.text, {}, {}};
+        reading.dropped = condensed.dropped;
+        read.push_back(reading.text);
+        result.readings.push_back(std::move(reading));
     }
     const model::TextFeatures text = m.textEncoder()->encode(read);
     const auto count = static_cast<int64_t>(prompts.size());

@@ -37,14 +37,6 @@ bool lightLemma(const std::string& lemma) {
     return lemmas.count(lemma) > 0;
 }
 
-// Side words say what a prompt asks for most precisely; only the prompt's own may say them
-// ("departing" is not read as "left", the past of "leave").
-bool sideWord(const std::string& word) { return word == "left" || word == "right"; }
-
-bool endsWith(const std::string& s, const std::string& tail) {
-    return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
 std::vector<std::string> wordsOf(const std::string& lemma) {
     std::vector<std::string> words;
     size_t start = 0;
@@ -125,6 +117,7 @@ std::string PromptReworder::replacement(const std::string& word) const {
     for (const Reading& r : readings) {
         if (lightLemma(r.lemma)) continue;
         const std::string same = knownWord(r.lemma, r.pos, formOf(word, r.lemma));
+        // Only the prompt's own words may say a side ("departing" is not read as "left", the past of "leave").
         if (!same.empty() && !sideWord(same)) return same;
     }
     // Else the nearest known neighbour of its likeliest reading that is not a light verb. Nouns
@@ -144,6 +137,16 @@ std::string swapList(const std::vector<WordSwap>& swaps) {
     std::string out;
     for (const WordSwap& s : swaps) out += (out.empty() ? "'" : ", '") + s.from + "' -> '" + s.to + "'";
     return out;
+}
+
+std::string readingNote(const Rewording& reading) {
+    if (reading.swaps.empty() && reading.dropped.empty()) return "";
+    std::string left;
+    for (const std::string& d : reading.dropped) left += (left.empty() ? "'" : ", '") + d + "'";
+    std::string why;
+    if (!left.empty()) why = "left out: " + left;
+    if (!reading.swaps.empty()) why += (why.empty() ? "" : "; ") + std::string("words the model's captions lacked: ") + swapList(reading.swaps);
+    return "read as \"" + reading.text + "\" (" + why + ")";
 }
 
 bool PromptReworder::sharesKnownStem(const std::string& word) const {

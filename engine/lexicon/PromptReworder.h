@@ -27,12 +27,16 @@ struct WordSwap {
 };
 
 struct Rewording {
-    std::string text;              // the prompt with every swap made
-    std::vector<WordSwap> swaps;   // in prompt order
+    std::string text;                   // the prompt with every swap made
+    std::vector<WordSwap> swaps;        // in prompt order
+    std::vector<std::string> dropped;   // what PromptCondenser left out before (Generator), in prompt order
 };
 
 // "'hoists' -> 'lifts', 'sprints' -> 'runs'" ("" without swaps).
 std::string swapList(const std::vector<WordSwap>& swaps);
+// What became of a prompt, for a person: "read as \"TEXT\" (left out: 'in a red cap', 'in the rain';
+// words the model's captions lacked: 'hoists' -> 'lifts')"; "" when it was read as written.
+std::string readingNote(const Rewording& reading);
 
 class PromptReworder {
 public:

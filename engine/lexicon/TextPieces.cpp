@@ -33,6 +33,12 @@ std::string lowerCase(std::string word) {
     return word;
 }
 
+bool endsWith(const std::string& s, const std::string& tail) {
+    return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+bool sideWord(const std::string& word) { return word == "left" || word == "right"; }
+
 std::vector<std::string> lowerCaseWords(const std::string& text) {
     std::vector<std::string> words;
     for (TextPiece& piece : textPieces(text))

@@ -17,5 +17,8 @@ std::vector<TextPiece> textPieces(const std::string& text);
 // The words of `text`, lower case.
 std::vector<std::string> lowerCaseWords(const std::string& text);
 std::string lowerCase(std::string word);
+bool endsWith(const std::string& s, const std::string& tail);
+// "left" or "right": the words that say what a prompt asks for most precisely.
+bool sideWord(const std::string& word);
 
 }  // namespace momask::lexicon

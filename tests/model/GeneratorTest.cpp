@@ -266,6 +266,23 @@ TEST_F(GeneratorTest, APromptIsReadInTheWordsOfTheModelsCaptionsWhenItHasThem) {
     EXPECT_TRUE(asWritten.readings[0].swaps.empty());
 }
 
+TEST_F(GeneratorTest, WhatAPromptSaysAboutTheSettingIsLeftOutBeforeTheTextEncoderReadsIt) {
+    if (!lexicon::WordNet::instance()) GTEST_SKIP() << "WordNet's data is not installed (Debian wordnet-base)";
+    Generator generator(model);
+    const GenerationResult r = generator.generate(request({"a person in a red coat walks along the dark alley"}));
+    ASSERT_EQ(r.readings.size(), 1u);
+    EXPECT_EQ(r.readings[0].text, "A person walks.");
+    EXPECT_EQ(r.readings[0].dropped, (std::vector<std::string>{"in a red coat", "along the dark alley"}));
+    // The text encoder got the condensed prompt.
+    const GenerationResult same = generator.generate(request({"A person walks."}));
+    EXPECT_LT(difference(r.motions[0].motion, same.motions[0].motion).rotation, 1e-5);
+    GenerationRequest off = request({"a person in a red coat walks"});
+    off.options.condensePrompts = false;
+    const GenerationResult asWritten = generator.generate(off);
+    EXPECT_EQ(asWritten.readings[0].text, "a person in a red coat walks");
+    EXPECT_TRUE(asWritten.readings[0].dropped.empty());
+}
+
 TEST_F(GeneratorTest, EmptyPromptsAndBadOptionsAreClearErrors) {
     Generator generator(model);
     EXPECT_THROW(generator.generate(request({})), Error);
