@@ -52,6 +52,18 @@ MaskedTransformerImpl::MaskedTransformerImpl(TransformerConfig config) : config_
         register_module("head_norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({d}).eps(kHeadLayerNormEps)));
     head_out = register_module("head_out", torch::nn::Linear(d, config_.codebookSize));
     position_encoding = register_buffer("position_encoding", sinusoidalTable(config_.maxPositions, d));
+    if (config_.slotPositions == SlotPositions::TimeAligned) {
+        const TokenLayout& layout = config_.layout;
+        std::vector<float> times;
+        std::vector<int64_t> scales;
+        for (int slot = 0; slot < layout.totalSlots(); ++slot) {
+            times.push_back(static_cast<float>(layout.slotTime(slot)));
+            scales.push_back(layout.scaleOf(slot));
+        }
+        slot_time_encoding = register_buffer("slot_time_encoding", sinusoidalRows(torch::tensor(times), d));
+        slot_scale = register_buffer("slot_scale", torch::tensor(scales, torch::kInt64));
+        scale_emb = register_module("scale_emb", torch::nn::Embedding(layout.scaleCount(), d));
+    }
     initWeights();
 }
 
@@ -134,8 +146,7 @@ torch::Tensor MaskedTransformerImpl::hidden(const torch::Tensor& tokens, const t
                     std::to_string(tokens.size(0)));
     }
     const int64_t count = tokens.size(1);
-    const torch::Tensor pe =
-        slots.defined() ? position_encoding.index_select(0, slots) : position_encoding.narrow(0, 0, count);
+    const torch::Tensor pe = slotEncoding(slots, count);
     torch::Tensor x = torch::dropout(token_proj(token_emb(tokens)) + pe, config_.dropout, is_training());
     const torch::Tensor slotPadding = tokens == config_.padId();
     if (config_.fuseMode == FuseMode::CrossAttention) {
@@ -150,6 +161,14 @@ torch::Tensor MaskedTransformerImpl::hidden(const torch::Tensor& tokens, const t
     const torch::Tensor bias = keyPaddingBias(torch::cat({text.padding, slotPadding}, 1));
     for (EncoderLayer& layer : encoderLayers_) x = layer->forward(x, bias);
     return x.narrow(1, textLength, count);
+}
+
+torch::Tensor MaskedTransformerImpl::slotEncoding(const torch::Tensor& slots, int64_t count) {
+    const auto rows = [&](const torch::Tensor& table) {
+        return slots.defined() ? table.index_select(0, slots) : table.narrow(0, 0, count);
+    };
+    if (config_.slotPositions == SlotPositions::SlotIndex) return rows(position_encoding);
+    return rows(slot_time_encoding) + scale_emb(rows(slot_scale));
 }
 
 torch::Tensor MaskedTransformerImpl::head(const torch::Tensor& h) {

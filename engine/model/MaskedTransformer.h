@@ -9,8 +9,10 @@
 //   textPadding   [B, L] bool, true = padded text token; every sample needs at least one real token
 //   logits        [B, S, K] float32 (rows of PAD slots carry no meaning)
 //
-// Network: Embedding(K + 2, E) -> Linear(E -> d) -> + sinusoidal PE over the slot index -> dropout;
-// text: Linear(Dt -> d) -> + the same PE over the token index -> dropout; N post-norm layers
+// Network: Embedding(K + 2, E) -> Linear(E -> d) -> + slot PE -> dropout, where the slot PE is the
+// sinusoidal PE of the slot index (slot_positions "slot_index", the reference) or of the slot's latent
+// time plus a learned scale embedding ("time_aligned", TokenLayout::slotTime);
+// text: Linear(Dt -> d) -> + the sinusoidal PE of the token index -> dropout; N post-norm layers
 // (cross_attention: SA over slots with PAD keys ignored, CA on the text; in_context: one encoder
 // over [text; slots], slot outputs kept); head Linear(d -> d) -> GELU -> LN(eps 1e-12) -> Linear(d -> K).
 // Init: Linear/Embedding weights N(0, 0.02), biases 0, LN (1, 0), attention in_proj Xavier-uniform.
@@ -23,7 +25,8 @@
 // than the maximum length this shrinks the sequence, e.g. 4 s of 10.7 s: 45 of 120 slots.
 //
 // Submodule names: token_emb, token_proj, cond_emb, layers.{i}.{self_attn, multihead_attn, linear1,
-// linear2, norm1, norm2, norm3}, head_dense, head_norm, head_out; buffer position_encoding [P, d].
+// linear2, norm1, norm2, norm3}, head_dense, head_norm, head_out; buffer position_encoding [P, d];
+// time_aligned only: scale_emb [scales, d], buffers slot_time_encoding [S, d] and slot_scale [S] int64.
 // (Released PyTorch names: token_emb, input_process.poseEmbedding, cond_emb, seqTransEncoder.layers.{i},
 // output_process.{dense, LayerNorm, poseFinal}, position_enc.pe.)
 #include <torch/torch.h>
@@ -89,6 +92,8 @@ private:
     torch::Tensor occupiedSlots(const torch::Tensor& tokens) const;
     // tokens [B, S'] at slot positions `slots` [S'] (undefined: all S slots) -> [B, S', d].
     torch::Tensor hidden(const torch::Tensor& tokens, const torch::Tensor& slots, const TextContext& text);
+    // The position encoding of slots `slots` [S'] (undefined: the first `count`) -> [S', d].
+    torch::Tensor slotEncoding(const torch::Tensor& slots, int64_t count);
     torch::Tensor head(const torch::Tensor& hidden);  // [..., d] -> [..., K]
     void initWeights();
 
@@ -103,6 +108,9 @@ private:
     torch::nn::LayerNorm head_norm{nullptr};
     torch::nn::Linear head_out{nullptr};
     torch::Tensor position_encoding;
+    torch::nn::Embedding scale_emb{nullptr};  // time_aligned
+    torch::Tensor slot_time_encoding;         // time_aligned
+    torch::Tensor slot_scale;                 // time_aligned
 };
 TORCH_MODULE(MaskedTransformer);
 

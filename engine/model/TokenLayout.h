@@ -28,6 +28,19 @@ struct TokenLayout {
         for (int i = 0; i < scaleCount(); ++i) s += validTokens(i, latentLength);
         return s;
     }
+    // The scale block a slot (0 <= slot < totalSlots()) belongs to.
+    int scaleOf(int slot) const {
+        int i = 0;
+        while (i + 1 < scaleCount() && slot >= firstSlot(i + 1)) ++i;
+        return i;
+    }
+    // The time a slot's token stands for, in latent frames (4 motion frames each): the centre of the
+    // finest-scale frames it covers, f k + (f - 1) / 2 for slot k of a block with factor f. Scales
+    // {4, 2, 1}: coarse slot 0 -> 1.5, middle slot 0 -> 0.5, slot 1 -> 2.5, fine slot 1 -> 1.
+    double slotTime(int slot) const {
+        const int i = scaleOf(slot), f = scales[i];
+        return f * (slot - firstSlot(i)) + (f - 1) / 2.0;
+    }
 };
 
 }  // namespace momask::model

@@ -21,6 +21,10 @@ void requirePositive(int value, const std::string& where, const std::string& fie
 
 const char* fuseModeName(FuseMode mode) { return mode == FuseMode::CrossAttention ? "cross_attention" : "in_context"; }
 
+const char* slotPositionsName(SlotPositions positions) {
+    return positions == SlotPositions::SlotIndex ? "slot_index" : "time_aligned";
+}
+
 void TransformerConfig::validate(const std::string& where) const {
     requirePositive(codebookSize, where, "codebook_size");
     requirePositive(textDim, where, "text_dim");
@@ -73,6 +77,7 @@ nlohmann::json toJson(const TransformerConfig& config) {
         {"dropout", config.dropout},
         {"max_positions", config.maxPositions},
         {"fuse_mode", fuseModeName(config.fuseMode)},
+        {"slot_positions", slotPositionsName(config.slotPositions)},
         {"corruption",
          {{"random_code_prob", config.corruption.randomCodeProb},
           {"mask_prob", config.corruption.maskProb},
@@ -102,6 +107,14 @@ TransformerConfig transformerConfigFromJson(const nlohmann::json& json, const st
         config.fuseMode = FuseMode::InContext;
     } else {
         throw reader.error("fuse_mode", "expected \"cross_attention\" or \"in_context\", got \"" + mode + "\"");
+    }
+    const auto positions = reader.getOr<std::string>("slot_positions", "slot_index");
+    if (positions == "slot_index") {
+        config.slotPositions = SlotPositions::SlotIndex;
+    } else if (positions == "time_aligned") {
+        config.slotPositions = SlotPositions::TimeAligned;
+    } else {
+        throw reader.error("slot_positions", "expected \"slot_index\" or \"time_aligned\", got \"" + positions + "\"");
     }
     const auto corruptionJson = reader.get<nlohmann::json>("corruption");
     JsonFields corruption(corruptionJson, where + ".corruption");

@@ -19,6 +19,14 @@ enum class FuseMode {
     InContext,       // "in_context": one encoder over [text; motion], motion outputs kept
 };
 
+// Where the position encoding puts each motion slot.
+enum class SlotPositions {
+    SlotIndex,    // "slot_index": its index in the concatenated sequence; scales are told apart only by
+                  // that index (the reference code and the released model)
+    TimeAligned,  // "time_aligned": the latent time it stands for (TokenLayout::slotTime) plus a learned
+                  // embedding of its scale, so a coarse token and the finer tokens under it share a time
+};
+
 struct TransformerConfig {
     int codebookSize = 512;          // K codes (paper 2048); MASK = K, PAD = K + 1
     TokenLayout layout{{2, 1}, 80};  // scales and finest latent slots (paper {2, 1}, 80: 120 slots)
@@ -31,6 +39,7 @@ struct TransformerConfig {
     double dropout = 0.1;            // PE, attention, residual and FF dropout (paper 0.2)
     int maxPositions = 500;          // rows of the sinusoidal PE table (paper 500); >= S and >= text length
     FuseMode fuseMode = FuseMode::CrossAttention;  // paper's released model: cross_attention
+    SlotPositions slotPositions = SlotPositions::SlotIndex;  // reference: slot_index
     CorruptionConfig corruption;                   // training corruption probabilities (spec §3.4)
 
     int maskId() const { return codebookSize; }
@@ -42,11 +51,13 @@ struct TransformerConfig {
 };
 
 const char* fuseModeName(FuseMode mode);
+const char* slotPositionsName(SlotPositions positions);
 
 // JSON object with one key per field (snake_case; "corruption" nested, "scales" + "max_latent" for the
-// layout, "fuse_mode" as "cross_attention" | "in_context").
+// layout, "fuse_mode" as "cross_attention" | "in_context", "slot_positions" as "slot_index" | "time_aligned").
 nlohmann::json toJson(const TransformerConfig& config);
-// Every field is required and unknown fields are rejected: momask::Error "WHERE: field 'NAME': WHY".
+// Every field is required but "slot_positions" (slot_index when absent: model directories written before
+// it was added), and unknown fields are rejected: momask::Error "WHERE: field 'NAME': WHY".
 // The result is validated.
 TransformerConfig transformerConfigFromJson(const nlohmann::json& json,
                                             const std::string& where = "transformer config");

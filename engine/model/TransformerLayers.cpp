@@ -20,10 +20,14 @@ torch::Tensor feedForward(torch::nn::Linear linear1, torch::nn::Linear linear2, 
 }  // namespace
 
 torch::Tensor sinusoidalTable(int64_t rows, int64_t dim) {
-    const torch::Tensor position = torch::arange(rows, torch::kFloat32).unsqueeze(1);
+    return sinusoidalRows(torch::arange(rows, torch::kFloat32), dim);
+}
+
+torch::Tensor sinusoidalRows(const torch::Tensor& positions, int64_t dim) {
+    const torch::Tensor position = positions.to(torch::kFloat32).unsqueeze(1);
     const torch::Tensor frequency =
         torch::exp(torch::arange(0, dim, 2, torch::kFloat32) * (-std::log(10000.0) / static_cast<double>(dim)));
-    torch::Tensor table = torch::zeros({rows, dim});
+    torch::Tensor table = torch::zeros({positions.size(0), dim});
     table.index_put_({torch::indexing::Slice(), torch::indexing::Slice(0, torch::indexing::None, 2)},
                      torch::sin(position * frequency));
     table.index_put_({torch::indexing::Slice(), torch::indexing::Slice(1, torch::indexing::None, 2)},

@@ -20,6 +20,8 @@ constexpr float kPaddedKeyBias = -1e9f;
 
 // Standard sinusoidal position table [rows, dim]: sin on even, cos on odd columns, base 10000.
 torch::Tensor sinusoidalTable(int64_t rows, int64_t dim);
+// The same encoding of arbitrary (fractional) positions [P] float32 -> [P, dim].
+torch::Tensor sinusoidalRows(const torch::Tensor& positions, int64_t dim);
 
 // padding [B, L] bool (true = pad) -> [B, 1, 1, L] float additive bias.
 torch::Tensor keyPaddingBias(const torch::Tensor& padding);

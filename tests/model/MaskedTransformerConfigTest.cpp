@@ -25,14 +25,24 @@ TEST(MaskedTransformerConfig, RoundTripsThroughJson) {
     config.layout = {{4, 2, 1}, 64};
     config.textDim = 768;
     config.fuseMode = FuseMode::InContext;
+    config.slotPositions = SlotPositions::TimeAligned;
     config.corruption.perturbProb = 0.05;
     const TransformerConfig back = transformerConfigFromJson(toJson(config));
     EXPECT_EQ(toJson(back), toJson(config));
     EXPECT_EQ(back.layout.scales, (std::vector<int>{4, 2, 1}));
     EXPECT_EQ(back.fuseMode, FuseMode::InContext);
+    EXPECT_EQ(back.slotPositions, SlotPositions::TimeAligned);
     EXPECT_DOUBLE_EQ(back.corruption.perturbProb, 0.05);
     EXPECT_EQ(back.maskId(), 2048);
     EXPECT_EQ(back.padId(), 2049);
+}
+
+TEST(MaskedTransformerConfig, AConfigWrittenBeforeSlotPositionsReadsAsTheReferenceLayout) {
+    TransformerConfig config;
+    config.slotPositions = SlotPositions::TimeAligned;
+    nlohmann::json old = toJson(config);
+    old.erase("slot_positions");
+    EXPECT_EQ(transformerConfigFromJson(old).slotPositions, SlotPositions::SlotIndex);
 }
 
 TEST(MaskedTransformerConfig, NamesMissingUnknownAndInvalidFields) {
@@ -49,6 +59,10 @@ TEST(MaskedTransformerConfig, NamesMissingUnknownAndInvalidFields) {
     nlohmann::json badMode = json;
     badMode["fuse_mode"] = "sideways";
     EXPECT_NE(errorOf(badMode).find("field 'fuse_mode'"), std::string::npos);
+    nlohmann::json badPositions = json;
+    badPositions["slot_positions"] = "diagonal";
+    EXPECT_EQ(errorOf(badPositions),
+              "model/config.json: field 'slot_positions': expected \"slot_index\" or \"time_aligned\", got \"diagonal\"");
     nlohmann::json badHeads = json;
     badHeads["heads"] = 3;
     EXPECT_NE(errorOf(badHeads).find("field 'heads'"), std::string::npos);
@@ -78,4 +92,15 @@ TEST(MaskedTransformerConfig, PaperSizedModelHasTheReferenceParameterCount) {
     EXPECT_NEAR(static_cast<double>(parameterCount(*MaskedTransformer(paper)) + levelEmbedding), 18.26e6, 0.01e6);
     paper.fuseMode = FuseMode::InContext;
     EXPECT_NEAR(static_cast<double>(parameterCount(*MaskedTransformer(paper)) + levelEmbedding), 13.53e6, 0.01e6);
+}
+
+TEST(MaskedTransformerConfig, EachSlotStandsForTheCentreOfTheFineFramesItCovers) {
+    const TokenLayout layout{{4, 2, 1}, 8};  // 2 + 4 + 8 slots
+    const std::vector<double> expected = {1.5, 5.5, 0.5, 2.5, 4.5, 6.5, 0, 1, 2, 3, 4, 5, 6, 7};
+    const std::vector<int> scales = {0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 2, 2, 2, 2};
+    ASSERT_EQ(layout.totalSlots(), 14);
+    for (int slot = 0; slot < layout.totalSlots(); ++slot) {
+        EXPECT_DOUBLE_EQ(layout.slotTime(slot), expected[slot]) << "slot " << slot;
+        EXPECT_EQ(layout.scaleOf(slot), scales[slot]) << "slot " << slot;
+    }
 }

@@ -20,13 +20,25 @@ torch::Tensor randomTokens(const TransformerConfig& config, const torch::Tensor&
     return tokens.masked_fill(validSlotMask(config.layout, lengths).logical_not(), config.padId());
 }
 
-class MaskedTransformerModes : public ::testing::TestWithParam<FuseMode> {};
+struct Variant {
+    FuseMode fuse;
+    SlotPositions positions;
+};
+
+class MaskedTransformerModes : public ::testing::TestWithParam<Variant> {
+protected:
+    static TransformerConfig variantConfig() {
+        TransformerConfig config = tinyTransformerConfig(GetParam().fuse);
+        config.slotPositions = GetParam().positions;
+        return config;
+    }
+};
 
 }  // namespace
 
 TEST_P(MaskedTransformerModes, ProducesLogitsThatDependOnTheText) {
     torch::manual_seed(1);
-    MaskedTransformer model(tinyTransformerConfig(GetParam()));
+    MaskedTransformer model(variantConfig());
     model->eval();
     const TransformerConfig& config = model->config();
     const torch::Tensor lengths = torch::tensor({8, 5}, torch::kInt64);
@@ -43,7 +55,7 @@ TEST_P(MaskedTransformerModes, ProducesLogitsThatDependOnTheText) {
 
 TEST_P(MaskedTransformerModes, IgnoresPaddedTextTokens) {
     torch::manual_seed(5);
-    MaskedTransformer model(tinyTransformerConfig(GetParam()));
+    MaskedTransformer model(variantConfig());
     model->eval();
     const TransformerConfig& config = model->config();
     const torch::Tensor tokens = randomTokens(config, torch::tensor({7, 8}, torch::kInt64), 6);
@@ -60,7 +72,7 @@ TEST_P(MaskedTransformerModes, IgnoresPaddedTextTokens) {
 
 TEST_P(MaskedTransformerModes, SlotsDoNotAttendToPadSlots) {
     torch::manual_seed(8);
-    MaskedTransformer model(tinyTransformerConfig(GetParam()));
+    MaskedTransformer model(variantConfig());
     model->eval();
     const TransformerConfig& config = model->config();
     const auto text = randomText({6}, 6, config.textDim, 9);
@@ -81,7 +93,7 @@ TEST_P(MaskedTransformerModes, SlotsDoNotAttendToPadSlots) {
 
 TEST_P(MaskedTransformerModes, ShortBatchesSkipUnoccupiedSlotsWithoutChangingLogits) {
     torch::manual_seed(23);
-    MaskedTransformer model(tinyTransformerConfig(GetParam()));
+    MaskedTransformer model(variantConfig());
     model->eval();
     const TransformerConfig& config = model->config();
     const auto text = randomText({4, 6}, 6, config.textDim, 24);
@@ -96,9 +108,31 @@ TEST_P(MaskedTransformerModes, ShortBatchesSkipUnoccupiedSlotsWithoutChangingLog
     EXPECT_TRUE(torch::allclose(alone.index({shortValid}), batched.index({shortValid}), 1e-5, 1e-5));
 }
 
-INSTANTIATE_TEST_SUITE_P(BothFuseModes, MaskedTransformerModes,
-                         ::testing::Values(FuseMode::CrossAttention, FuseMode::InContext),
-                         [](const auto& mode) { return std::string(fuseModeName(mode.param)); });
+INSTANTIATE_TEST_SUITE_P(FuseModesAndSlotPositions, MaskedTransformerModes,
+                         ::testing::Values(Variant{FuseMode::CrossAttention, SlotPositions::SlotIndex},
+                                           Variant{FuseMode::InContext, SlotPositions::SlotIndex},
+                                           Variant{FuseMode::CrossAttention, SlotPositions::TimeAligned}),
+                         [](const auto& v) {
+                             return std::string(fuseModeName(v.param.fuse)) + "_" + slotPositionsName(v.param.positions);
+                         });
+
+TEST(MaskedTransformer, TimeAlignedSlotsAreEncodedAtTheTimeTheyStandFor) {
+    TransformerConfig config = tinyTransformerConfig();  // scales {2, 1} over 8 latent slots: 4 + 8 slots
+    config.slotPositions = SlotPositions::TimeAligned;
+    MaskedTransformer model(config);
+    const auto buffers = model->named_buffers();
+    // Coarse slot k covers fine frames 2k, 2k + 1: its time is 2k + 0.5; fine slot k is at k.
+    const torch::Tensor times = torch::tensor({0.5f, 2.5f, 4.5f, 6.5f, 0.f, 1.f, 2.f, 3.f, 4.f, 5.f, 6.f, 7.f});
+    EXPECT_TRUE(torch::allclose(buffers["slot_time_encoding"], sinusoidalRows(times, config.modelDim)));
+    // Integer times give the rows of the index table: fine slot k is encoded like text token k.
+    EXPECT_TRUE(torch::allclose(buffers["slot_time_encoding"].narrow(0, 4, 8), buffers["position_encoding"].narrow(0, 0, 8)));
+    EXPECT_TRUE(torch::equal(buffers["slot_scale"], torch::tensor({0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1}, torch::kInt64)));
+    EXPECT_EQ(model->named_parameters()["scale_emb.weight"].sizes(), (std::vector<int64_t>{2, config.modelDim}));
+    // The reference layout has none of them, so model files written before them load unchanged.
+    MaskedTransformer reference(tinyTransformerConfig());
+    EXPECT_FALSE(reference->named_parameters().contains("scale_emb.weight"));
+    EXPECT_FALSE(reference->named_buffers().contains("slot_time_encoding"));
+}
 
 TEST(MaskedTransformer, CachedTextKeysValuesGiveTheSameLogitsAsRecomputing) {
     torch::manual_seed(12);
