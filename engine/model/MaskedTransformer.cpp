@@ -203,7 +203,7 @@ torch::Tensor MaskedTransformerImpl::forward(const torch::Tensor& tokens, const 
 
 TrainingLoss MaskedTransformerImpl::trainingLoss(const torch::Tensor& tokens, const torch::Tensor& latentLengths,
                                                  const torch::Tensor& textFeatures, const torch::Tensor& textPadding,
-                                                 torch::Generator& generator) {
+                                                 torch::Generator& generator, BatchRows rows) {
     if (tokens.dim() != 2 || tokens.size(1) != config_.layout.totalSlots()) {
         throw Error("tokens: expected int64 [B, " + std::to_string(config_.layout.totalSlots()) + "], got " + shapeOf(tokens));
     }
@@ -216,23 +216,35 @@ TrainingLoss MaskedTransformerImpl::trainingLoss(const torch::Tensor& tokens, co
     if (targets.masked_select(valid).ge(config_.codebookSize).any().item<bool>()) {
         throw Error("tokens: a valid slot holds MASK or PAD instead of a code");
     }
-    const CorruptedTokens corrupted =
-        corruptTokens(targets, valid, config_.codebookSize, config_.corruption, generator);
-    const torch::Tensor keep = corrupted.dropCondition.logical_not().to(textFeatures.dtype()).view({-1, 1, 1});
+    const int64_t batch = tokens.size(0);
+    if (rows.count < 0) rows.count = batch;
+    if (rows.first < 0 || rows.count <= 0 || rows.first + rows.count > batch) {
+        throw Error("training rows [" + std::to_string(rows.first) + ", " + std::to_string(rows.first + rows.count) +
+                    ") of a batch of " + std::to_string(batch));
+    }
+    const CorruptedTokens all = corruptTokens(targets, valid, config_.codebookSize, config_.corruption, generator);
+    const int64_t batchMasked = all.maskSet.sum().item<int64_t>();
+    const torch::Tensor mine = targets.narrow(0, rows.first, rows.count);
+    const torch::Tensor inputs = all.inputs.narrow(0, rows.first, rows.count);
+    const torch::Tensor keep =
+        all.dropCondition.narrow(0, rows.first, rows.count).logical_not().to(textFeatures.dtype()).view({-1, 1, 1});
     const TextContext text = encodeText(textFeatures * keep, textPadding);
-    const torch::Tensor slots = occupiedSlots(targets);
+    const torch::Tensor slots = occupiedSlots(mine);
     const bool compact = slots.defined();
-    const torch::Tensor h = hidden(compact ? corrupted.inputs.index_select(1, slots) : corrupted.inputs, slots, text);
-    const torch::Tensor maskSet = compact ? corrupted.maskSet.index_select(1, slots) : corrupted.maskSet;
+    const torch::Tensor fullMask = all.maskSet.narrow(0, rows.first, rows.count);
+    const torch::Tensor h = hidden(compact ? inputs.index_select(1, slots) : inputs, slots, text);
+    const torch::Tensor maskSet = compact ? fullMask.index_select(1, slots) : fullMask;
 
     // The head runs on the mask set only: the loss never looks at the other slots.
-    const torch::Tensor maskedLogits = head(h.index({maskSet}));      // [|M|, K]
-    const torch::Tensor labels = targets.index({corrupted.maskSet});  // [|M|], same row-major order
+    const torch::Tensor maskedLogits = head(h.index({maskSet}));  // [|M rows|, K]
+    const torch::Tensor labels = mine.index({fullMask});          // same row-major order
     TrainingLoss result;
     result.maskedSlots = labels.size(0);
+    const double share = static_cast<double>(std::max<int64_t>(batchMasked, 1)) * static_cast<double>(rows.count) /
+                         static_cast<double>(batch);
     result.loss = torch::nn::functional::cross_entropy(
                       maskedLogits, labels, torch::nn::functional::CrossEntropyFuncOptions().reduction(torch::kSum)) /
-                  static_cast<double>(std::max<int64_t>(result.maskedSlots, 1));
+                  share;
     if (result.maskedSlots > 0) {
         torch::NoGradGuard noGrad;
         result.accuracy = maskedLogits.argmax(-1).eq(labels).to(torch::kFloat64).mean().item<double>();

@@ -52,9 +52,16 @@ struct TextContext {
 };
 
 struct TrainingLoss {
-    torch::Tensor loss;       // 0-dim: mean cross-entropy over the mask set M (0 when M is empty)
-    double accuracy = 0.0;    // top-1 accuracy over M
-    int64_t maskedSlots = 0;  // |M| in the batch
+    torch::Tensor loss;       // 0-dim: cross-entropy summed over the rows' part of the mask set M, divided
+                              // by their share of |M| (the mean over M when the rows are the whole batch)
+    double accuracy = 0.0;    // top-1 accuracy over the rows' part of M
+    int64_t maskedSlots = 0;  // |M| within the rows
+};
+
+// Rows [first, first + count) of a training batch: the part one rank of a data-parallel run trains on.
+struct BatchRows {
+    int64_t first = 0;
+    int64_t count = -1;  // -1: every row of the batch
 };
 
 class MaskedTransformerImpl : public torch::nn::Module {
@@ -81,9 +88,12 @@ public:
     // One training batch (spec §3.4): tokens [B, S] int64 (codes on the valid slots, anything
     // elsewhere: replaced by PAD), latentLengths [B] int64 (n = frames / 4). Corruption, condition
     // dropout and slot choice draw from `generator`; dropout layers use the global generator.
+    // `rows` picks the rows that run (textFeatures [R, L, Dt] and textPadding [R, L] are theirs): the
+    // corruption is drawn for the whole batch and the loss divided by the rows' share R / B of the
+    // batch's |M|, so the mean of the losses (and gradients) of the ranks' rows is the whole batch's.
     TrainingLoss trainingLoss(const torch::Tensor& tokens, const torch::Tensor& latentLengths,
                               const torch::Tensor& textFeatures, const torch::Tensor& textPadding,
-                              torch::Generator& generator);
+                              torch::Generator& generator, BatchRows rows = {});
 
 private:
     void checkTokens(const torch::Tensor& tokens) const;

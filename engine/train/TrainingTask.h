@@ -39,8 +39,9 @@ public:
     virtual std::vector<NamedModule> modules() = 0;
     // The parameters the optimiser updates, always in the same order (optimiser state is saved by index).
     virtual std::vector<torch::Tensor> parameters() = 0;
-    // The loss of 0-based step `step` over `shard`'s rows of the step's batch (BatchShard.h; the
-    // loss is the mean over those rows, as the loop averages the ranks' gradients). Every random
+    // The loss of 0-based step `step` over `shard`'s rows of the step's batch (BatchShard.h), scaled so
+    // that the mean over the ranks is the whole batch's loss, as the loop averages the ranks' gradients
+    // (for a loss that is a mean over rows: the mean over those rows). Every random
     // draw must come from `stepSeed` (the loop has already seeded torch's global generator with it,
     // for dropout; each rank of a data-parallel run gets its own) and the batch from `step`, so that
     // a resumed run repeats an uninterrupted one exactly.

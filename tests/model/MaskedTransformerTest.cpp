@@ -198,3 +198,35 @@ TEST(MaskedTransformer, InitialisesLikeTheReference) {
                 0.003);
     EXPECT_EQ(model->named_buffers()["position_encoding"].sizes(), (std::vector<int64_t>{32, 128}));
 }
+
+TEST(MaskedTransformer, TheRowsOfTwoRanksAverageToTheWholeBatchsLossAndGradients) {
+    torch::manual_seed(31);
+    MaskedTransformer model(tinyTransformerConfig());  // dropout 0: nothing draws from the global generator
+    const TransformerConfig& config = model->config();
+    const torch::Tensor lengths = torch::tensor({8, 3, 6, 8}, torch::kInt64);
+    torch::Tensor tokens = torch::randint(0, config.codebookSize, {4, config.layout.totalSlots()}, torch::kInt64);
+    const auto text = randomText({4, 6, 2, 5}, 6, config.textDim, 32);
+    const auto lossAndGradients = [&](BatchRows rows) {
+        model->zero_grad();
+        torch::Generator generator = at::detail::createCPUGenerator(33);
+        const int64_t first = rows.count < 0 ? 0 : rows.first, count = rows.count < 0 ? 4 : rows.count;
+        const TrainingLoss loss = model->trainingLoss(tokens, lengths, text.features.narrow(0, first, count),
+                                                      text.padding.narrow(0, first, count), generator, rows);
+        loss.loss.backward();
+        std::vector<torch::Tensor> grads;
+        for (const auto& p : model->parameters()) grads.push_back(p.grad().defined() ? p.grad().clone() : torch::zeros_like(p));
+        return std::make_pair(loss, grads);
+    };
+    const auto [whole, wholeGrads] = lossAndGradients({});
+    const auto [rank0, grads0] = lossAndGradients({0, 2});
+    const auto [rank1, grads1] = lossAndGradients({2, 2});
+    ASSERT_GT(rank0.maskedSlots, 0);
+    ASSERT_GT(rank1.maskedSlots, 0);
+    EXPECT_EQ(rank0.maskedSlots + rank1.maskedSlots, whole.maskedSlots);
+    EXPECT_NEAR((rank0.loss.item<double>() + rank1.loss.item<double>()) / 2.0, whole.loss.item<double>(), 1e-5);
+    for (size_t i = 0; i < wholeGrads.size(); ++i) {
+        EXPECT_TRUE(torch::allclose((grads0[i] + grads1[i]) / 2.0, wholeGrads[i], 1e-5, 1e-6)) << "parameter " << i;
+    }
+    torch::Generator generator = at::detail::createCPUGenerator(33);
+    EXPECT_THROW(model->trainingLoss(tokens, lengths, text.features, text.padding, generator, {3, 2}), momask::Error);
+}
