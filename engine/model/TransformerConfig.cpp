@@ -1,5 +1,8 @@
 #include "engine/model/TransformerConfig.h"
 
+#include <initializer_list>
+#include <utility>
+
 #include "engine/model/JsonFields.h"
 #include "engine/util/Error.h"
 
@@ -15,6 +18,18 @@ void requireProbability(double value, const std::string& where, const std::strin
 
 void requirePositive(int value, const std::string& where, const std::string& field) {
     if (value <= 0) throw Error(where + ": field '" + field + "': must be positive, got " + std::to_string(value));
+}
+
+// The enum named `value` among `names`, or an error on field `key` listing them.
+template <typename Enum>
+Enum oneOf(const JsonFields& reader, const std::string& key, const std::string& value,
+           std::initializer_list<std::pair<const char*, Enum>> names) {
+    std::string expected;
+    for (const auto& [name, e] : names) {
+        if (value == name) return e;
+        expected += (expected.empty() ? "\"" : " or \"") + std::string(name) + "\"";
+    }
+    throw reader.error(key, "expected " + expected + ", got \"" + value + "\"");
 }
 
 }  // namespace
@@ -100,22 +115,11 @@ TransformerConfig transformerConfigFromJson(const nlohmann::json& json, const st
     config.feedForwardDim = reader.get<int>("feed_forward_dim");
     config.dropout = reader.get<double>("dropout");
     config.maxPositions = reader.get<int>("max_positions");
-    const auto mode = reader.get<std::string>("fuse_mode");
-    if (mode == "cross_attention") {
-        config.fuseMode = FuseMode::CrossAttention;
-    } else if (mode == "in_context") {
-        config.fuseMode = FuseMode::InContext;
-    } else {
-        throw reader.error("fuse_mode", "expected \"cross_attention\" or \"in_context\", got \"" + mode + "\"");
-    }
-    const auto positions = reader.getOr<std::string>("slot_positions", "slot_index");
-    if (positions == "slot_index") {
-        config.slotPositions = SlotPositions::SlotIndex;
-    } else if (positions == "time_aligned") {
-        config.slotPositions = SlotPositions::TimeAligned;
-    } else {
-        throw reader.error("slot_positions", "expected \"slot_index\" or \"time_aligned\", got \"" + positions + "\"");
-    }
+    config.fuseMode = oneOf<FuseMode>(reader, "fuse_mode", reader.get<std::string>("fuse_mode"),
+                            {{"cross_attention", FuseMode::CrossAttention}, {"in_context", FuseMode::InContext}});
+    config.slotPositions =
+        oneOf<SlotPositions>(reader, "slot_positions", reader.getOr<std::string>("slot_positions", "slot_index"),
+              {{"slot_index", SlotPositions::SlotIndex}, {"time_aligned", SlotPositions::TimeAligned}});
     const auto corruptionJson = reader.get<nlohmann::json>("corruption");
     JsonFields corruption(corruptionJson, where + ".corruption");
     config.corruption.randomCodeProb = corruption.get<double>("random_code_prob");
