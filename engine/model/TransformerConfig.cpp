@@ -116,10 +116,10 @@ TransformerConfig transformerConfigFromJson(const nlohmann::json& json, const st
     config.dropout = reader.get<double>("dropout");
     config.maxPositions = reader.get<int>("max_positions");
     config.fuseMode = oneOf<FuseMode>(reader, "fuse_mode", reader.get<std::string>("fuse_mode"),
-                            {{"cross_attention", FuseMode::CrossAttention}, {"in_context", FuseMode::InContext}});
+                                      {{"cross_attention", FuseMode::CrossAttention}, {"in_context", FuseMode::InContext}});
     config.slotPositions =
         oneOf<SlotPositions>(reader, "slot_positions", reader.getOr<std::string>("slot_positions", "slot_index"),
-              {{"slot_index", SlotPositions::SlotIndex}, {"time_aligned", SlotPositions::TimeAligned}});
+                             {{"slot_index", SlotPositions::SlotIndex}, {"time_aligned", SlotPositions::TimeAligned}});
     const auto corruptionJson = reader.get<nlohmann::json>("corruption");
     JsonFields corruption(corruptionJson, where + ".corruption");
     config.corruption.randomCodeProb = corruption.get<double>("random_code_prob");
