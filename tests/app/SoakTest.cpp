@@ -27,7 +27,9 @@ std::string readText(const fs::path& file) {
 
 // Exit status of momask-studio with `args` under Xvfb; its output goes to `log`.
 int runStudio(const std::string& args, const fs::path& log) {
-    const std::string cmd = "xvfb-run -a -s '-screen 0 1280x720x24' '" MOMASK_STUDIO_EXE "' " + args + " > '" + log.string() + "' 2>&1";
+    // xvfb-run's own temporary folder in the test's folder: its clean-up then races with no other test.
+    const std::string cmd = "TMPDIR='" + log.parent_path().string() + "' xvfb-run -a -s '-screen 0 1280x720x24' '" MOMASK_STUDIO_EXE "' " +
+                            args + " > '" + log.string() + "' 2>&1";
     const int status = std::system(cmd.c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
 }

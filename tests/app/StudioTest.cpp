@@ -33,7 +33,9 @@ Image loadPng(const std::filesystem::path& path) {
 }
 
 int runStudio(const std::string& args, const std::filesystem::path& log) {
-    const std::string cmd = "xvfb-run -a -s '-screen 0 1280x720x24' '" MOMASK_STUDIO_EXE "' " + args + " > '" + log.string() + "' 2>&1";
+    // xvfb-run's own temporary folder in the test's folder: its clean-up then races with no other test.
+    const std::string cmd = "TMPDIR='" + log.parent_path().string() + "' xvfb-run -a -s '-screen 0 1280x720x24' '" MOMASK_STUDIO_EXE "' " +
+                            args + " > '" + log.string() + "' 2>&1";
     return std::system(cmd.c_str());
 }
 
