@@ -15,6 +15,7 @@ void addBenchCommands(CLI::App& app);
 void addEvalCommands(CLI::App& app);
 void addEvalBenchmarkCommand(CLI::App& evalGroup);   // `eval benchmark`, called by addEvalCommands
 void addEvalTextUsageCommand(CLI::App& evalGroup);   // `eval text-usage`, called by addEvalCommands
+void addEvalScalesCommand(CLI::App& evalGroup);      // `eval scales`, called by addEvalCommands
 void addCharacterCommands(CLI::App& app);
 void addExportCommands(CLI::App& app);
 void addTimelineCommands(CLI::App& app);

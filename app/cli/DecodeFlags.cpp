@@ -11,6 +11,8 @@ void addDecodeFlags(CLI::App& cmd, generate::DecodeOptions& decoding) {
         ->check(CLI::NonNegativeNumber);
     cmd.add_option("--top-k-ratio", decoding.topKRatio, "drop this fraction of the least likely codes, in [0, 1)")
         ->check(CLI::Range(0.0, 0.999));
+    cmd.add_flag("--coarse-to-fine", decoding.coarseToFine,
+                 "decode the scales one after another, coarse first, each with --steps steps");
 }
 
 }  // namespace momask::cli

@@ -8,7 +8,7 @@
 // momask eval tokenizer --data DATASET [--model DIR] [--split test|val|train]
 //   Reconstruction error of the model's motion tokenizer on a split, per prefix of its scales
 //   (engine/train/ReconstructionEvaluation.h).
-// momask eval benchmark ...: see EvalBenchmarkCommand.cpp.
+// momask eval benchmark ...: see EvalBenchmarkCommand.cpp; eval text-usage, eval scales: their own files.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -267,6 +267,7 @@ void addEvalCommands(CLI::App& app) {
 
     addEvalBenchmarkCommand(*group);
     addEvalTextUsageCommand(*group);
+    addEvalScalesCommand(*group);
 }
 
 }  // namespace momask::cli

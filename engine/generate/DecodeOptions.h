@@ -11,6 +11,8 @@ struct DecodeOptions {
     double temperature = 1.0;    // > 0, divides the filtered logits before the Gumbel noise
     double topKRatio = 0.9;      // in [0, 1): keep the top ceil((1 - ratio) K) logits per slot
     double choiceTemperature = 0.0;  // >= 0: Gumbel noise on the re-masking ranking (MaskGIT); 0 = greedy
+    bool coarseToFine = false;   // decode one scale after another, coarse first, `steps` steps each, the
+                                 // finer scales masked meanwhile (MaskedDecoder.h); false: all at once
     uint64_t seed = 100039;      // released eval seed
 
     void validate() const;  // throws momask::Error naming the option

@@ -40,6 +40,8 @@ struct InpaintRequest {
     std::string prompt;                  // what the window should show
     GenerationOptions options;           // samplesPerPrompt = variants of the window
     int fadeFrames = 4;                  // crossfade at each inner edge of the window
+    int keepScales = 0;                  // inside the window too, keep the clip's tokens of the coarsest
+                                         // keepScales scales (InpaintWindow.h): 0 regenerates every scale
 };
 
 // Wall-clock milliseconds of each stage of one generate() call.

@@ -231,7 +231,7 @@ GenerationResult Generator::inpaint(const InpaintRequest& request, const Progres
     m.tokenizer()->eval();
     const torch::Tensor frameLengths = torch::full({1}, segment.frames, torch::kInt64).to(m.device());
     const torch::Tensor flat = model::flattenTokens(m.tokenizer()->encode(tensorOf({rows}, m.device()), frameLengths), layout).cpu();
-    const std::vector<bool> keep = keptSlots(layout, latentLength, downFactor, segment.windowFirst, segment.windowLast);
+    const std::vector<bool> keep = keptSlots(layout, latentLength, downFactor, segment.windowFirst, segment.windowLast, request.keepScales);
     torch::Tensor keepMask = torch::zeros({1, layout.totalSlots()}, torch::kBool);
     for (size_t s = 0; s < keep.size(); ++s) keepMask[0][static_cast<int64_t>(s)] = static_cast<bool>(keep[s]);
     const double encodingMs = millisecondsSince(start);

@@ -26,13 +26,17 @@ InpaintSegment chooseInpaintSegment(int clipFrames, int first, int last, int max
     return s;
 }
 
-std::vector<bool> keptSlots(const model::TokenLayout& layout, int latentLength, int downFactor, int windowFirst, int windowLast) {
+std::vector<bool> keptSlots(const model::TokenLayout& layout, int latentLength, int downFactor, int windowFirst, int windowLast,
+                            int keepScales) {
+    if (keepScales < 0 || keepScales > layout.scaleCount())
+        throw Error("inpaint: keep scales " + std::to_string(keepScales) + " must be in [0, " + std::to_string(layout.scaleCount()) +
+                    "], the model's scale count");
     std::vector<bool> keep(static_cast<size_t>(layout.totalSlots()), false);
     for (int i = 0; i < layout.scaleCount(); ++i) {
         const int span = layout.scales[i] * downFactor;   // frames per token of this scale
         for (int k = 0; k < layout.validTokens(i, latentLength); ++k) {
             const int from = k * span, to = (k + 1) * span;
-            keep[static_cast<size_t>(layout.firstSlot(i) + k)] = to <= windowFirst || from >= windowLast;
+            keep[static_cast<size_t>(layout.firstSlot(i) + k)] = i < keepScales || to <= windowFirst || from >= windowLast;
         }
     }
     return keep;

@@ -10,6 +10,9 @@
 // [k s_i d, (k + 1) s_i d) of the segment (d = the tokenizer's down-sampling, 4). A valid token is
 // kept iff that span does not overlap the window; at every scale the overlapping tokens are
 // re-masked, so the coarse scales re-plan the window while the fine ones stay around it.
+// keepScales > 0 also keeps every token of the coarsest keepScales scales inside the window: the
+// window keeps the clip's path and the gist of its poses and only its detail is regenerated (and it
+// tells what each scale carries: `momask eval scales`).
 #include <vector>
 
 #include "engine/model/TokenLayout.h"
@@ -26,7 +29,9 @@ struct InpaintSegment {
 // unit, and the window fits in maxFrames.
 InpaintSegment chooseInpaintSegment(int clipFrames, int first, int last, int maxFrames, int frameUnit);
 
-// [layout.totalSlots()] true for the slots decoding keeps (valid tokens outside the window).
-std::vector<bool> keptSlots(const model::TokenLayout& layout, int latentLength, int downFactor, int windowFirst, int windowLast);
+// [layout.totalSlots()] true for the slots decoding keeps: valid tokens outside the window, and every
+// valid token of the scales i < keepScales. Throws momask::Error unless 0 <= keepScales <= scale count.
+std::vector<bool> keptSlots(const model::TokenLayout& layout, int latentLength, int downFactor, int windowFirst, int windowLast,
+                            int keepScales = 0);
 
 }  // namespace momask::generate

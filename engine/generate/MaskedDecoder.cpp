@@ -100,47 +100,60 @@ DecodeResult MaskedDecoder::decode(const DecodeRequest& request, const ProgressC
             tokens = torch::where(keep, given, tokens);
         }
         const torch::Tensor freeSlots = valid.logical_and(keep.logical_not());
-        const torch::Tensor freeCount = freeSlots.sum(1);  // Nv [B]
 
         model::TextContext text =
             model_->encodeGuidedText(request.textFeatures.to(device), request.textPadding.to(device));
         torch::Generator generator = at::detail::createCPUGenerator(options_.seed);
         const std::vector<double> times = model::decodingTimes(options_.steps);
         const int64_t topK = topKCodes(options_.topKRatio, codebook);
+        const torch::Tensor slotScale = model::slotScaleIndex(layout).unsqueeze(0);
+        const int stages = options_.coarseToFine ? layout.scaleCount() : 1;
+        const int totalSteps = stages * options_.steps;
 
-        torch::Tensor remask = freeSlots;  // t = 0: k = Nv, every free slot
-        for (int step = 0; step < options_.steps; ++step) {
-            if (cancel != nullptr && cancel->load()) {
-                result.status = DecodeStatus::Cancelled;
-                break;
+        torch::Tensor remask = torch::zeros_like(valid);
+        torch::Tensor pending = freeSlots;  // free slots of the stages after the current one: MASK until their turn
+        for (int stage = 0; stage < stages && result.status == DecodeStatus::Completed; ++stage) {
+            const torch::Tensor stageSlots = options_.coarseToFine ? freeSlots.logical_and(slotScale == stage) : freeSlots;
+            pending = pending.logical_and(stageSlots.logical_not());
+            const torch::Tensor freeCount = stageSlots.sum(1);  // Nv [B] of this stage
+            remask = stageSlots;  // t = 0: k = Nv, every free slot of the stage
+            for (int step = 0; step < options_.steps; ++step) {
+                if (cancel != nullptr && cancel->load()) {
+                    result.status = DecodeStatus::Cancelled;
+                    break;
+                }
+                tokens.masked_fill_(remask, config.maskId());
+                const torch::Tensor logits = model_->guidedLogits(tokens.to(device), text, options_.guidanceScale).cpu();
+
+                const auto [topValues, topIndices] = logits.topk(topK, -1);  // [B, S, topK]
+                const torch::Tensor choice =
+                    (topValues / options_.temperature + gumbelNoise(topValues.sizes(), generator)).argmax(-1, true);
+                const torch::Tensor prediction = topIndices.gather(-1, choice).squeeze(-1);
+                const torch::Tensor confidence =
+                    torch::exp(topValues.gather(-1, choice).squeeze(-1) - logits.logsumexp(-1));  // softmax at prediction
+
+                tokens = torch::where(remask, prediction, tokens);
+                if (step + 1 < options_.steps) {
+                    const double noise = options_.choiceTemperature * (1.0 - times[static_cast<size_t>(step + 1)]);
+                    torch::Tensor rank = torch::log(torch::clamp_min(confidence.to(torch::kFloat64), 1e-30));
+                    if (noise > 0.0) rank = rank + noise * gumbelNoise(rank.sizes(), generator).to(torch::kFloat64);
+                    const torch::Tensor score = torch::where(remask, rank, torch::full_like(rank, kFixedScore));
+                    const torch::Tensor k =
+                        model::maskCounts(torch::tensor(times[static_cast<size_t>(step + 1)], torch::kFloat64), freeCount);
+                    remask = score.argsort(int64_t{1}).argsort(int64_t{1}) < k.unsqueeze(1);
+                } else {
+                    remask = torch::zeros_like(valid);
+                }
+                result.stepsCompleted += 1;
+                if (onStep) {
+                    const torch::Tensor fixed = valid.logical_and(remask.logical_or(pending).logical_not());
+                    onStep(snapshot(layout, tokens, fixed, valid, result.stepsCompleted - 1, totalSteps));
+                }
             }
-            tokens.masked_fill_(remask, config.maskId());
-            const torch::Tensor logits = model_->guidedLogits(tokens.to(device), text, options_.guidanceScale).cpu();
-
-            const auto [topValues, topIndices] = logits.topk(topK, -1);  // [B, S, topK]
-            const torch::Tensor choice =
-                (topValues / options_.temperature + gumbelNoise(topValues.sizes(), generator)).argmax(-1, true);
-            const torch::Tensor prediction = topIndices.gather(-1, choice).squeeze(-1);
-            const torch::Tensor confidence =
-                torch::exp(topValues.gather(-1, choice).squeeze(-1) - logits.logsumexp(-1));  // softmax at prediction
-
-            tokens = torch::where(remask, prediction, tokens);
-            if (step + 1 < options_.steps) {
-                const double noise = options_.choiceTemperature * (1.0 - times[static_cast<size_t>(step + 1)]);
-                torch::Tensor rank = torch::log(torch::clamp_min(confidence.to(torch::kFloat64), 1e-30));
-                if (noise > 0.0) rank = rank + noise * gumbelNoise(rank.sizes(), generator).to(torch::kFloat64);
-                const torch::Tensor score = torch::where(remask, rank, torch::full_like(rank, kFixedScore));
-                const torch::Tensor k =
-                    model::maskCounts(torch::tensor(times[static_cast<size_t>(step + 1)], torch::kFloat64), freeCount);
-                remask = score.argsort(int64_t{1}).argsort(int64_t{1}) < k.unsqueeze(1);
-            } else {
-                remask = torch::zeros_like(valid);
-            }
-            result.stepsCompleted = step + 1;
-            if (onStep)
-                onStep(snapshot(layout, tokens, valid.logical_and(remask.logical_not()), valid, step, options_.steps));
         }
-        // Slots due for re-masking after a cancelled step are not fixed: report them as MASK.
+        // Slots due for re-masking after a cancelled step are not fixed: report them as MASK (the later
+        // stages' slots are MASK still).
+        remask = remask.logical_or(pending);
         result.tokens = tokens.masked_fill(remask, config.maskId());
     }
     result.tokens = result.tokens.clone();  // a normal tensor again, usable outside InferenceMode

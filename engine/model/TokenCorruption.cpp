@@ -1,6 +1,7 @@
 #include "engine/model/TokenCorruption.h"
 
 #include "engine/model/MaskingSchedule.h"
+#include "engine/util/Error.h"
 
 namespace momask::model {
 
@@ -11,10 +12,27 @@ torch::Tensor uniform(torch::IntArrayRef shape, torch::Generator& generator, con
     return torch::rand(shape, generator, torch::kFloat32).to(device);
 }
 
+// The by-scale mask set of every sample (TokenCorruption.h), [B, S] bool within `valid`.
+torch::Tensor scaleMaskSet(const torch::Tensor& valid, const torch::Tensor& slotScale, torch::Generator& generator) {
+    const int64_t batch = valid.size(0), slots = valid.size(1);
+    const torch::Device device = valid.device();
+    const int64_t scales = slotScale.max().item<int64_t>() + 1;
+    const torch::Tensor scaleOf = slotScale.to(device).view({1, slots});
+    const torch::Tensor chosen = torch::randint(0, scales, {batch, 1}, generator, torch::kInt64).to(device);
+    const torch::Tensor own = valid.logical_and(scaleOf == chosen);
+    const torch::Tensor k = maskCounts(uniform({batch}, generator, device), own.sum(1));
+    const torch::Tensor noise = torch::where(own, uniform({batch, slots}, generator, device), torch::full({}, 2.0f, device));
+    const torch::Tensor rank = noise.argsort(int64_t{1}).argsort(int64_t{1});
+    return own.logical_and(rank < k.unsqueeze(1)).logical_or(valid.logical_and(scaleOf > chosen));
+}
+
 }  // namespace
 
 CorruptedTokens corruptTokens(const torch::Tensor& tokens, const torch::Tensor& valid, int64_t codebookSize,
-                              const CorruptionConfig& config, torch::Generator& generator) {
+                              const CorruptionConfig& config, torch::Generator& generator,
+                              const torch::Tensor& slotScale) {
+    if (config.scaleMaskProb > 0.0 && (!slotScale.defined() || slotScale.dim() != 1 || slotScale.size(0) != tokens.size(1)))
+        throw Error("corruptTokens: scale masking needs the scale index of each of the " + std::to_string(tokens.size(1)) + " slots");
     const int64_t batch = tokens.size(0);
     const int64_t slots = tokens.size(1);
     const torch::Device device = tokens.device();
@@ -24,13 +42,18 @@ CorruptedTokens corruptTokens(const torch::Tensor& tokens, const torch::Tensor& 
     const torch::Tensor k =
         maskCounts(tau, torch::full({batch}, slots, torch::TensorOptions(torch::kInt64).device(device)));
     const torch::Tensor rank = uniform({batch, slots}, generator, device).argsort(int64_t{1}).argsort(int64_t{1});
-    const torch::Tensor maskSet = (rank < k.unsqueeze(1)).logical_and(valid);
+    torch::Tensor maskSet = (rank < k.unsqueeze(1)).logical_and(valid);
 
     const torch::Tensor randomCodes =
         torch::randint(0, codebookSize, {batch, slots}, generator, torch::kInt64).to(device);
     const torch::Tensor pickRandom = uniform({batch, slots}, generator, device) < config.randomCodeProb;
     const torch::Tensor pickMask = uniform({batch, slots}, generator, device) < config.maskProb;
     const torch::Tensor perturb = uniform({batch, slots}, generator, device) < config.perturbProb;
+    const torch::Tensor dropCondition = uniform({batch}, generator, device) < config.conditionDropProb;
+    if (config.scaleMaskProb > 0.0) {
+        const torch::Tensor byScale = uniform({batch}, generator, device) < config.scaleMaskProb;
+        maskSet = torch::where(byScale.unsqueeze(1), scaleMaskSet(valid, slotScale, generator), maskSet);
+    }
 
     torch::Tensor inputs = tokens.clone();
     const torch::Tensor onMaskRandom = maskSet.logical_and(pickRandom);
@@ -38,8 +61,6 @@ CorruptedTokens corruptTokens(const torch::Tensor& tokens, const torch::Tensor& 
     const torch::Tensor outsidePerturbed = valid.logical_and(maskSet.logical_not()).logical_and(perturb);
     inputs = torch::where(onMaskRandom.logical_or(outsidePerturbed), randomCodes, inputs);
     inputs.masked_fill_(onMaskMasked, codebookSize);
-
-    const torch::Tensor dropCondition = uniform({batch}, generator, device) < config.conditionDropProb;
     return {inputs, maskSet, dropCondition};
 }
 

@@ -5,6 +5,14 @@
 // only slots that carry a loss). Inputs on M: a random code with randomCodeProb, else MASK with
 // maskProb, else the true token. Valid slots outside M become a random code with perturbProb.
 // With conditionDropProb a sample's text features are dropped (zeroed) for classifier-free guidance.
+// With scaleMaskProb a sample's mask set is drawn by scale instead: a scale i uniformly, its valid
+// slots masked with the same cosine ratio (k = clamp(round(Nv_i cos(pi tau' / 2)), 1, Nv_i) of them),
+// every valid slot of the finer scales masked, the coarser scales given. It trains what
+// coarse-to-fine decoding asks (DecodeOptions::coarseToFine): a scale from the coarser ones. The
+// global mask set rarely hides a whole scale behind visible coarser ones, so a model trained on it
+// alone learns to copy neighbours within a scale and reads the coarser scales hardly at all
+// (`momask eval scales`, docs/RESULTS.md). Its random numbers are drawn after all the others, so
+// scaleMaskProb 0 draws exactly the reference corruption.
 #include <torch/torch.h>
 
 #include <cstdint>
@@ -22,7 +30,10 @@ struct CorruptedTokens {
 // tokens [B, S] int64 (codes < codebookSize on valid slots; PAD elsewhere, left unchanged),
 // valid [B, S] bool. Codes are drawn from [0, codebookSize); MASK = codebookSize. Every random number
 // comes from `generator` (a CPU generator), so a seed reproduces the corruption exactly.
+// slotScale [S] int64: the scale index of every slot (SlotMask.h's slotScaleIndex), required when
+// config.scaleMaskProb > 0 (throws momask::Error otherwise).
 CorruptedTokens corruptTokens(const torch::Tensor& tokens, const torch::Tensor& valid, int64_t codebookSize,
-                              const CorruptionConfig& config, torch::Generator& generator);
+                              const CorruptionConfig& config, torch::Generator& generator,
+                              const torch::Tensor& slotScale = {});
 
 }  // namespace momask::model

@@ -76,6 +76,7 @@ void TransformerConfig::validate(const std::string& where) const {
     requireProbability(corruption.maskProb, corruptionWhere, "mask_prob");
     requireProbability(corruption.perturbProb, corruptionWhere, "perturb_prob");
     requireProbability(corruption.conditionDropProb, corruptionWhere, "condition_drop_prob");
+    requireProbability(corruption.scaleMaskProb, corruptionWhere, "scale_mask_prob");
 }
 
 nlohmann::json toJson(const TransformerConfig& config) {
@@ -97,7 +98,8 @@ nlohmann::json toJson(const TransformerConfig& config) {
          {{"random_code_prob", config.corruption.randomCodeProb},
           {"mask_prob", config.corruption.maskProb},
           {"perturb_prob", config.corruption.perturbProb},
-          {"condition_drop_prob", config.corruption.conditionDropProb}}},
+          {"condition_drop_prob", config.corruption.conditionDropProb},
+          {"scale_mask_prob", config.corruption.scaleMaskProb}}},
     };
 }
 
@@ -126,6 +128,7 @@ TransformerConfig transformerConfigFromJson(const nlohmann::json& json, const st
     config.corruption.maskProb = corruption.get<double>("mask_prob");
     config.corruption.perturbProb = corruption.get<double>("perturb_prob");
     config.corruption.conditionDropProb = corruption.get<double>("condition_drop_prob");
+    config.corruption.scaleMaskProb = corruption.getOr<double>("scale_mask_prob", 0.0);   // absent before 2026-12-22
     corruption.rejectUnknown();
     reader.rejectUnknown();
     config.validate(where);

@@ -41,6 +41,20 @@ TEST(InpaintWindow, EveryScaleMasksTheTokensWhoseSpanOverlapsTheWindow) {
     EXPECT_EQ(maskedSlots(shorter, layout, 2).size(), 9u);   // token 0 (window) and 8..15 (PAD)
 }
 
+TEST(InpaintWindow, KeptScalesStayWholeInsideTheWindowAndTheFinerOnesAreRegenerated) {
+    const model::TokenLayout layout{{4, 2, 1}, 16};
+    const std::vector<bool> coarse = keptSlots(layout, 16, 4, 0, 64, 1);   // the whole motion is the window
+    EXPECT_TRUE(maskedSlots(coarse, layout, 0).empty());
+    EXPECT_EQ(maskedSlots(coarse, layout, 1).size(), 8u);
+    EXPECT_EQ(maskedSlots(coarse, layout, 2).size(), 16u);
+    const std::vector<bool> two = keptSlots(layout, 8, 4, 16, 32, 2);
+    EXPECT_TRUE(maskedSlots(two, layout, 0) == (std::vector<int>{2, 3})) << "PAD slots are never kept";
+    EXPECT_EQ(maskedSlots(two, layout, 2), (std::vector<int>{4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15}));
+    EXPECT_EQ(keptSlots(layout, 16, 4, 0, 64, 3), std::vector<bool>(static_cast<size_t>(layout.totalSlots()), true));
+    EXPECT_NE(test::errorOf([&] { keptSlots(layout, 16, 4, 0, 64, 4); }).find("keep scales 4"), std::string::npos);
+    EXPECT_NE(test::errorOf([&] { keptSlots(layout, 16, 4, 0, 64, -1); }).find("[0, 3]"), std::string::npos);
+}
+
 TEST(InpaintWindow, SegmentIsCentredOnTheWindowAndClamped) {
     InpaintSegment s = chooseInpaintSegment(200, 100, 110, 64, 16);
     EXPECT_EQ(s.frames, 64);

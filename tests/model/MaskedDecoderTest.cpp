@@ -120,6 +120,53 @@ TEST(MaskedDecoder, NeverRevisitsFixedTokensAndFollowsTheSchedule) {
     }
 }
 
+TEST(MaskedDecoder, CoarseToFineCompletesEachScaleBeforeTheNextOneStarts) {
+    Fixture f = makeFixture({8, 6, 3});
+    const int steps = 4;
+    DecodeOptions o = options(steps);
+    o.coarseToFine = true;
+    MaskedDecoder decoder(f.model, o);
+    DecodeResult result;
+    const auto snapshots = decodeRecording(decoder, f.request, result);
+    const model::TokenLayout& layout = f.model->config().layout;
+    const int scales = layout.scaleCount();
+    ASSERT_EQ(snapshots.size(), static_cast<size_t>(scales * steps));
+    EXPECT_EQ(result.stepsCompleted, scales * steps);
+    const std::vector<double> times = model::decodingTimes(steps);
+    for (size_t b = 0; b < 3; ++b) {
+        const int n = static_cast<int>(f.request.latentLengths[static_cast<int64_t>(b)].item<int64_t>());
+        for (int stage = 0; stage < scales; ++stage) {
+            for (int step = 0; step < steps; ++step) {
+                const GenerationProgress& now = *snapshots[static_cast<size_t>(stage * steps + step)];
+                EXPECT_EQ(now.steps, scales * steps);
+                const std::vector<double>& fraction = now.prompts[b].scaleFraction;
+                for (int s = 0; s < stage; ++s) EXPECT_DOUBLE_EQ(fraction[static_cast<size_t>(s)], 1.0);
+                for (int s = stage + 1; s < scales; ++s) EXPECT_DOUBLE_EQ(fraction[static_cast<size_t>(s)], 0.0);
+                // The stage's own scale follows the schedule over its Nv tokens.
+                const int64_t valid = layout.validTokens(stage, n);
+                const int64_t stillMasked = step + 1 < steps ? model::maskCount(times[static_cast<size_t>(step + 1)], valid) : 0;
+                EXPECT_NEAR(fraction[static_cast<size_t>(stage)], static_cast<double>(valid - stillMasked) / valid, 1e-12)
+                    << "prompt " << b << " stage " << stage << " step " << step;
+            }
+        }
+    }
+    const torch::Tensor valid = model::validSlotMask(layout, f.request.latentLengths);
+    EXPECT_TRUE(result.tokens.masked_select(valid).lt(f.model->config().codebookSize).all().item<bool>());
+    EXPECT_TRUE(result.tokens.masked_select(valid.logical_not()).eq(f.model->config().padId()).all().item<bool>());
+
+    // Cancelled after the coarse scale: it is complete, the finer ones still MASK.
+    std::atomic<bool> cancel{false};
+    const DecodeResult cut = decoder.decode(
+        f.request, [&](std::shared_ptr<const GenerationProgress> p) { cancel = p->step == steps - 1; }, &cancel);
+    EXPECT_EQ(cut.status, DecodeStatus::Cancelled);
+    EXPECT_EQ(cut.stepsCompleted, steps);
+    const auto blocks = model::splitByScale(layout, cut.tokens);
+    const auto validBlocks = model::splitByScale(layout, valid);
+    EXPECT_TRUE(blocks[0].masked_select(validBlocks[0]).lt(f.model->config().codebookSize).all().item<bool>());
+    for (int s = 1; s < scales; ++s)
+        EXPECT_TRUE(blocks[static_cast<size_t>(s)].masked_select(validBlocks[static_cast<size_t>(s)]).eq(f.model->config().maskId()).all().item<bool>());
+}
+
 TEST(MaskedDecoder, StopsAfterTheStepDuringWhichCancelWasRequested) {
     Fixture f = makeFixture({8, 4});
     MaskedDecoder decoder(f.model, options(10));

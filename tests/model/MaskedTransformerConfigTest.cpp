@@ -27,22 +27,26 @@ TEST(MaskedTransformerConfig, RoundTripsThroughJson) {
     config.fuseMode = FuseMode::InContext;
     config.slotPositions = SlotPositions::TimeAligned;
     config.corruption.perturbProb = 0.05;
+    config.corruption.scaleMaskProb = 0.5;
     const TransformerConfig back = transformerConfigFromJson(toJson(config));
     EXPECT_EQ(toJson(back), toJson(config));
     EXPECT_EQ(back.layout.scales, (std::vector<int>{4, 2, 1}));
     EXPECT_EQ(back.fuseMode, FuseMode::InContext);
     EXPECT_EQ(back.slotPositions, SlotPositions::TimeAligned);
     EXPECT_DOUBLE_EQ(back.corruption.perturbProb, 0.05);
+    EXPECT_DOUBLE_EQ(back.corruption.scaleMaskProb, 0.5);
     EXPECT_EQ(back.maskId(), 2048);
     EXPECT_EQ(back.padId(), 2049);
 }
 
-TEST(MaskedTransformerConfig, AConfigWrittenBeforeSlotPositionsReadsAsTheReferenceLayout) {
+TEST(MaskedTransformerConfig, AConfigWrittenBeforeSlotPositionsAndScaleMaskingReadsAsTheReference) {
     TransformerConfig config;
     config.slotPositions = SlotPositions::TimeAligned;
     nlohmann::json old = toJson(config);
     old.erase("slot_positions");
+    old["corruption"].erase("scale_mask_prob");
     EXPECT_EQ(transformerConfigFromJson(old).slotPositions, SlotPositions::SlotIndex);
+    EXPECT_DOUBLE_EQ(transformerConfigFromJson(old).corruption.scaleMaskProb, 0.0);
 }
 
 TEST(MaskedTransformerConfig, NamesMissingUnknownAndInvalidFields) {
@@ -69,6 +73,9 @@ TEST(MaskedTransformerConfig, NamesMissingUnknownAndInvalidFields) {
     nlohmann::json badProb = json;
     badProb["corruption"]["condition_drop_prob"] = 1.5;
     EXPECT_NE(errorOf(badProb).find("field 'condition_drop_prob'"), std::string::npos);
+    badProb["corruption"]["condition_drop_prob"] = 0.1;
+    badProb["corruption"]["scale_mask_prob"] = -0.5;
+    EXPECT_NE(errorOf(badProb).find("field 'scale_mask_prob'"), std::string::npos);
     nlohmann::json badScales = json;
     badScales["scales"] = {3, 1};  // 3 does not divide 80
     EXPECT_NE(errorOf(badScales).find("field 'scales'"), std::string::npos);

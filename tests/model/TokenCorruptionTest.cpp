@@ -6,6 +6,7 @@
 #include "engine/model/MaskedTransformer.h"
 #include "engine/model/SlotMask.h"
 #include "engine/model/TokenCorruption.h"
+#include "engine/util/Error.h"
 
 using namespace momask::model;
 
@@ -133,4 +134,37 @@ TEST(TokenCorruption, TrainingLossIsOverTheMaskSetOnly) {
     for (const auto& p : model->named_parameters()) {
         ASSERT_TRUE(p.value().grad().defined()) << p.key();
     }
+}
+
+TEST(TokenCorruption, ByScaleHidesOneScalePartlyAndEveryFinerOneWholeBehindTheCoarserOnes) {
+    const Batch batch = randomBatch(400, 4);
+    const torch::Tensor slotScale = slotScaleIndex(kLayout);
+    CorruptionConfig byScale;
+    byScale.scaleMaskProb = 1.0;
+    torch::Generator generator = at::detail::createCPUGenerator(11);
+    const CorruptedTokens c = corruptTokens(batch.tokens, batch.valid, kCodes, byScale, generator, slotScale);
+    int chosenFine = 0;
+    for (int64_t b = 0; b < 400; ++b) {
+        const torch::Tensor m = c.maskSet[b], v = batch.valid[b];
+        const torch::Tensor coarse = v.logical_and(slotScale == 0), fine = v.logical_and(slotScale == 1);
+        const int64_t coarseMasked = m.logical_and(coarse).sum().item<int64_t>();
+        const int64_t fineMasked = m.logical_and(fine).sum().item<int64_t>();
+        EXPECT_FALSE(m.logical_and(v.logical_not()).any().item<bool>());
+        if (coarseMasked == 0) {
+            ++chosenFine;   // scale 1 chosen: the coarse scale given, the fine one partly masked
+            EXPECT_GE(fineMasked, 1);
+        } else {
+            EXPECT_EQ(fineMasked, fine.sum().item<int64_t>()) << "scale 0 chosen: every fine slot masked";
+        }
+    }
+    EXPECT_NEAR(chosenFine / 400.0, 0.5, 0.1);
+
+    // Probability 0 draws the reference corruption, with or without the slot scales.
+    torch::Generator a = at::detail::createCPUGenerator(12), b = at::detail::createCPUGenerator(12);
+    const CorruptedTokens plain = corruptTokens(batch.tokens, batch.valid, kCodes, CorruptionConfig{}, a);
+    const CorruptedTokens given = corruptTokens(batch.tokens, batch.valid, kCodes, CorruptionConfig{}, b, slotScale);
+    EXPECT_TRUE(plain.inputs.equal(given.inputs));
+    EXPECT_TRUE(plain.maskSet.equal(given.maskSet));
+    torch::Generator g = at::detail::createCPUGenerator(13);
+    EXPECT_THROW(corruptTokens(batch.tokens, batch.valid, kCodes, byScale, g), momask::Error);
 }
