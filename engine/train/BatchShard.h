@@ -14,6 +14,10 @@ namespace momask::train {
 struct BatchShard {
     int rank = 0;
     int ranks = 1;
+    // The step's seed before the rank is mixed in (TrainingLoop sets it every step): the same on every
+    // rank, so a draw over the whole global batch (which of its slots are masked) agrees between the
+    // ranks and with a one-process run, whose stepSeed it equals.
+    uint64_t batchSeed = 0;
 
     int globalRows(int perRank) const { return perRank * ranks; }
     int64_t firstRow(int perRank) const { return static_cast<int64_t>(rank) * perRank; }

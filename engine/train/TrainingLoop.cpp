@@ -258,11 +258,13 @@ TrainingResult TrainingLoop::run(TrainingTask& task) {
         progress.learningRate = learningRateAt(options_, step);
         for (auto& group : optimizer.param_groups())
             static_cast<torch::optim::AdamWOptions&>(group.options()).lr(progress.learningRate);
-        const uint64_t seed = shard.ranks == 1 ? stepSeed(options_.seed, step) : stepSeed(stepSeed(options_.seed, step), shard.rank);
+        BatchShard stepShard = shard;
+        stepShard.batchSeed = stepSeed(options_.seed, step);
+        const uint64_t seed = shard.ranks == 1 ? stepShard.batchSeed : stepSeed(stepShard.batchSeed, shard.rank);
         torch::manual_seed(seed);
         setTraining(modules, true);
         optimizer.zero_grad();
-        const StepLoss loss = task.trainStep(step, seed, shard);
+        const StepLoss loss = task.trainStep(step, seed, stepShard);
         double value = loss.loss.item<double>();
         std::map<std::string, double> metrics = loss.metrics;
         if (std::isfinite(value)) loss.loss.backward();

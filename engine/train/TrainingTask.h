@@ -43,8 +43,9 @@ public:
     // that the mean over the ranks is the whole batch's loss, as the loop averages the ranks' gradients
     // (for a loss that is a mean over rows: the mean over those rows). Every random
     // draw must come from `stepSeed` (the loop has already seeded torch's global generator with it,
-    // for dropout; each rank of a data-parallel run gets its own) and the batch from `step`, so that
-    // a resumed run repeats an uninterrupted one exactly.
+    // for dropout; each rank of a data-parallel run gets its own; a draw over the whole global batch
+    // comes from shard.batchSeed, the same on every rank) and the batch from `step`, so that a resumed
+    // run repeats an uninterrupted one exactly.
     virtual StepLoss trainStep(int64_t step, uint64_t stepSeed, const BatchShard& shard) = 0;
     // A deterministic pass over fixed validation batches, without gradients (modules in eval()).
     virtual Validation validate() = 0;

@@ -94,11 +94,12 @@ TokenBatch TransformerTrainer::validationBatch(int index) {
 }
 
 StepLoss TransformerTrainer::trainStep(int64_t step, uint64_t stepSeed, const BatchShard& shard) {
-    torch::Generator generator = at::detail::createCPUGenerator(stepSeed);
     const auto rows = [&](auto&& global, int perRank) { return shardOf(global, shard.firstRow(perRank), perRank); };
     if (crops_.train) {
-        // The crops' tokens are at hand for the whole global batch: its corruption is drawn whole, so a
-        // rank's loss does not depend on how many ranks share the batch (MaskedTransformer::trainingLoss).
+        // The crops' tokens are at hand for the whole global batch: its corruption is drawn whole, from
+        // the seed every rank shares, so a rank's loss does not depend on how many ranks share the batch
+        // (MaskedTransformer::trainingLoss).
+        torch::Generator generator = at::detail::createCPUGenerator(shard.batchSeed);
         const TokenBatch global = crops_.train->batch(step, shard.globalRows(batchSize_));
         const model::BatchRows mine{shard.firstRow(batchSize_), batchSize_};
         const model::TextFeatures text = textEncoder_->encode(shardRows(global.captions, mine.first, mine.count, "captions"));
@@ -107,6 +108,7 @@ StepLoss TransformerTrainer::trainStep(int64_t step, uint64_t stepSeed, const Ba
         return {loss.loss, {{"accuracy", loss.accuracy}}};
     }
     // Clips are encoded by the tokenizer rank by rank, so each rank corrupts its own rows.
+    torch::Generator generator = at::detail::createCPUGenerator(stepSeed);
     const int trainRows = batchSize_ - replayRows_;
     const TokenBatch batch =
         replay_ ? tokensOf(joinBatches(rows(train_.batch(step, shard.globalRows(trainRows)), trainRows),

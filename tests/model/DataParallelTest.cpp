@@ -1,7 +1,8 @@
 // Data-parallel training (engine/train/DataParallel.h) with real processes: each test starts this
 // test binary again as N ranks (the hidden DataParallelRank.DISABLED_Trains, driven by the
 // environment as torchrun would drive `momask train`), on 127.0.0.1 with a free port, and compares
-// what they leave on disk with a one-process run.
+// what they leave on disk with a one-process run: on a toy regression (RowTask) and on the tiny
+// transformer stage of the trainer tests (TransformerRun).
 #include "engine/train/DataParallel.h"
 #include "engine/train/TrainingLoop.h"
 #include "engine/train/TrainingTask.h"
@@ -25,8 +26,11 @@
 #include <gtest/gtest.h>
 
 #include "TestData.h"
+#include "TextTestCorpus.h"
 #include "TrainerTestData.h"
+#include "engine/model/TensorIO.h"
 #include "engine/train/Checkpoint.h"
+#include "engine/train/TransformerTrainer.h"
 #include "engine/util/Error.h"
 
 extern char** environ;
@@ -86,6 +90,63 @@ private:
     torch::nn::Sequential net_;
     int rowsPerRank_;
 };
+
+// The transformer stage of TransformerTrainerTest on token crops (the path `momask train transformer`
+// takes), built alike by the test and by every rank: the frozen tokenizer and the caption vocabulary
+// from the files prepare() writes once (a rank must not draw its own), the transformer and text
+// encoder from one seed (the loop gives every rank rank 0's anyway), no dropout anywhere.
+struct TransformerRun {
+    static constexpr int kGlobalCrops = 8;
+
+    test::TrainerData t = test::trainerData();
+    model::MotionTokenizer tokenizer{test::tinyTrainerTokenizer()};
+    std::unique_ptr<TokenCrops> train, val;
+    std::unique_ptr<TransformerTrainer> trainer;
+
+    static void prepare(const fs::path& dir) {
+        test::TrainerData t = test::trainerData();
+        torch::manual_seed(31);
+        model::MotionTokenizer tokenizer(test::tinyTrainerTokenizer());
+        tokenizer->train();   // the first training call initialises the codebook from the data
+        const MotionBatch batch = MotionBatcher(t.data.train, BatcherOptions{64, 16, 64, true, 1}).batch(0, 4);
+        tokenizer->forward(batch.features, batch.lengths);
+        model::saveModule(*tokenizer, dir / "tokenizer.safetensors");
+        test::trainTestTokenizer(dir, 120, "captions.model");
+    }
+
+    TransformerRun(const fs::path& dir, const TrainingOptions& options) {
+        model::loadModule(*tokenizer, dir / "tokenizer.safetensors");
+        tokenizer->eval();
+        const model::SentencePiece pieces = model::SentencePiece::load(dir / "captions.model");
+        TokenCropOptions crops;
+        crops.threads = 1;
+        train = std::make_unique<TokenCrops>(t.data.train, t.data.stats, *t.codec, tokenizer, crops, "train");
+        val = std::make_unique<TokenCrops>(t.data.val, t.data.stats, *t.codec, tokenizer, crops, "val");
+        torch::manual_seed(32);
+        model::TextEncoder text(test::tinyTrainerText(pieces.vocabSize()), pieces);
+        trainer = std::make_unique<TransformerTrainer>(test::tinyTrainerTransformer(tokenizer->config(), 32), tokenizer, text, t.data,
+                                                       options, ReplayClips{}, CropSets{train.get(), val.get()});
+    }
+
+    torch::Tensor flatParameters() {
+        std::vector<torch::Tensor> flat;
+        for (const auto& p : trainer->parameters()) flat.push_back(p.detach().flatten());
+        return torch::cat(flat);
+    }
+};
+
+TrainingOptions transformerOptions(int ranks) {
+    TrainingOptions o;
+    o.steps = 20;
+    o.batchSize = TransformerRun::kGlobalCrops / ranks;   // per rank
+    o.learningRate = 3e-3;
+    o.warmupSteps = 5;
+    o.logEvery = 1;
+    o.validateEvery = 10;
+    o.validationBatches = 1;
+    o.threads = 1;
+    return o;
+}
 
 TrainingOptions rowOptions(int64_t steps, int ranks) {
     TrainingOptions o;
@@ -220,7 +281,8 @@ std::string describe(const std::vector<RankExit>& exits) {
 // One rank: trains RowTask (weights from seed 3 + RANK) in MOMASK_TEST_DP_DIR/run for
 // MOMASK_TEST_DP_STEPS steps (resuming with MOMASK_TEST_DP_RESUME=1), writes its final weights
 // to params-RANK.bin and exits 0, or prints the error and exits 3. MOMASK_TEST_DP_KILL_AT=S:
-// the rank sends itself MOMASK_TEST_DP_SIGNAL (default SIGKILL) at step S.
+// the rank sends itself MOMASK_TEST_DP_SIGNAL (default SIGKILL) at step S. With
+// MOMASK_TEST_DP_TASK=transformer it trains TransformerRun (from the files in MOMASK_TEST_DP_DIR) instead.
 TEST(DataParallelRank, DISABLED_Trains) {
     const char* folder = std::getenv("MOMASK_TEST_DP_DIR");
     if (!folder) GTEST_SKIP() << "started by the DataParallel tests only";
@@ -232,12 +294,20 @@ TEST(DataParallelRank, DISABLED_Trains) {
     try {
         const std::optional<DistributedLaunch> launch = DistributedLaunch::fromEnvironment();
         DataParallel parallel(*launch);
+        LoopControl control = test::quietLoop(fs::path(folder) / "run");
+        control.parallel = &parallel;
+        const char* taskName = std::getenv("MOMASK_TEST_DP_TASK");
+        if (taskName && std::string(taskName) == "transformer") {
+            TransformerRun run(folder, transformerOptions(launch->worldSize));
+            TrainingLoop(transformerOptions(launch->worldSize), control).run(*run.trainer);
+            writeTensor(run.flatParameters(), fs::path(folder) / ("params-" + std::to_string(launch->rank) + ".bin"));
+            std::fflush(stdout);
+            std::_Exit(0);
+        }
         const TrainingOptions options = rowOptions(number("MOMASK_TEST_DP_STEPS", 20), launch->worldSize);
         RowTask task(3 + static_cast<uint64_t>(launch->rank), options.batchSize);
         task.killAtStep = number("MOMASK_TEST_DP_KILL_AT", -1);
         task.killSignal = static_cast<int>(number("MOMASK_TEST_DP_SIGNAL", SIGKILL));
-        LoopControl control = test::quietLoop(fs::path(folder) / "run");
-        control.parallel = &parallel;
         control.resume = number("MOMASK_TEST_DP_RESUME", 0) == 1;
         TrainingLoop(options, control).run(task);
         writeTensor(task.flatParameters(), fs::path(folder) / ("params-" + std::to_string(launch->rank) + ".bin"));
@@ -286,6 +356,33 @@ TEST(DataParallel, TwoRanksFollowTheOneProcessLossCurveWithIdenticalWeights) {
     EXPECT_TRUE(torch::equal(rank0, rank1)) << "ranks differ by up to " << (rank0 - rank1).abs().max().item<double>();
     EXPECT_LT((rank0 - single).abs().max().item<double>(), 1e-4);
     EXPECT_NE(fileText(dir / "run" / "log.jsonl").find("allreduce_ms"), std::string::npos);
+}
+
+// The same on the tiny transformer stage: 2 ranks of 4 token crops against one process of 8, 20
+// steps. The corruption is drawn for the whole global batch from the seed the ranks share
+// (BatchShard::batchSeed) and each rank's loss scaled by its share of the mask
+// (MaskedTransformer::trainingLoss), so the loss curves agree to float rounding (measured: 2e-7 of the
+// loss; 6e-6 in the weights after 20 steps), as RowTask's do.
+TEST(DataParallel, TwoRanksTrainTheTinyTransformerLikeOneProcess) {
+    const fs::path dir = test::scratchDir();
+    TransformerRun::prepare(dir);
+    TransformerRun single(dir, transformerOptions(1));
+    TrainingLoop(transformerOptions(1), test::quietLoop(dir / "single")).run(*single.trainer);
+    const torch::Tensor expectedWeights = single.flatParameters();
+    const std::vector<RankExit> exits =
+        runRanks(dir, 2, {{"MOMASK_TEST_DP_TASK=transformer"}, {"MOMASK_TEST_DP_TASK=transformer"}}, 120.0);
+    ASSERT_TRUE(exits[0].exited(0) && exits[1].exited(0)) << describe(exits);
+
+    const std::vector<double> expected = lossCurve(dir / "single" / "log.jsonl"), got = lossCurve(dir / "run" / "log.jsonl");
+    ASSERT_EQ(expected.size(), 20u);
+    ASSERT_EQ(got.size(), expected.size());
+    for (size_t s = 0; s < got.size(); ++s) EXPECT_NEAR(got[s], expected[s], 1e-5 * std::abs(expected[s])) << "step " << s + 1;
+    EXPECT_LT(got.back(), got.front()) << "it learnt";
+    const torch::Tensor rank0 = readTensor(dir / "params-0.bin", expectedWeights.numel());
+    const torch::Tensor rank1 = readTensor(dir / "params-1.bin", expectedWeights.numel());
+    ASSERT_TRUE(rank0.defined() && rank1.defined());
+    EXPECT_TRUE(torch::equal(rank0, rank1)) << "ranks differ by up to " << (rank0 - rank1).abs().max().item<double>();
+    EXPECT_LT((rank0 - expectedWeights).abs().max().item<double>(), 1e-4);
 }
 
 // A run of 10 steps in one process resumed to 20 with two ranks ends where 20 uninterrupted steps do.

@@ -64,6 +64,32 @@ model::TokenizerConfig tinyTrainerTokenizer() {
     return c;
 }
 
+model::TransformerConfig tinyTrainerTransformer(const model::TokenizerConfig& tokenizer, int textDim) {
+    model::TransformerConfig c;
+    c.codebookSize = tokenizer.codebookSize;
+    c.layout = tokenizer.layout();
+    c.textDim = textDim;
+    c.tokenEmbeddingDim = 32;
+    c.modelDim = 64;
+    c.layers = 2;
+    c.heads = 4;
+    c.feedForwardDim = 128;
+    c.dropout = 0.0;
+    c.maxPositions = 128;
+    return c;
+}
+
+model::TextEncoderConfig tinyTrainerText(int vocabSize) {
+    model::TextEncoderConfig c = model::TextEncoderConfig::scratch(vocabSize);
+    c.t5.dModel = 32;
+    c.t5.dKv = 8;
+    c.t5.numHeads = 4;
+    c.t5.dFf = 64;
+    c.t5.numLayers = 1;
+    c.t5.dropoutRate = 0.0;
+    return c;
+}
+
 train::TrainingOptions overfitOptions(int64_t steps, int64_t logEvery) {
     train::TrainingOptions o;
     o.batchSize = 4;

@@ -8,7 +8,9 @@
 
 #include "engine/data/Dataset.h"
 #include "engine/features/FeatureCodec.h"
+#include "engine/model/TextEncoder.h"
 #include "engine/model/TokenizerConfig.h"
+#include "engine/model/TransformerConfig.h"
 #include "engine/train/FeatureClips.h"
 #include "engine/train/TrainingLoop.h"
 #include "engine/train/TrainingOptions.h"
@@ -28,6 +30,12 @@ TrainerData trainerData(int frames = 64);
 
 // Width 32, code dim 16, K 32, scales {4, 2, 1} (16-frame unit), 64 frames, no dropout, for D = 260.
 model::TokenizerConfig tinyTrainerTokenizer();
+
+// The masked transformer of the trainer tests, in `tokenizer`'s layout: token embedding 32, d 64,
+// 2 layers, 4 heads, FF 128, no dropout.
+model::TransformerConfig tinyTrainerTransformer(const model::TokenizerConfig& tokenizer, int textDim);
+// A T5 text encoder trained from scratch with it: d 32, 1 layer, 4 heads, FF 64, no dropout.
+model::TextEncoderConfig tinyTrainerText(int vocabSize);
 
 // An overfit-one-batch run on the four 64-frame train clips: batch 4, constant lr 3e-3 after 10
 // warm-up steps, a progress record every `logEvery` steps, one validation batch at the last step,

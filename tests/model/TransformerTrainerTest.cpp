@@ -11,31 +11,8 @@
 namespace momask::train {
 namespace {
 
-model::TextEncoderConfig tinyText(int vocabSize) {
-    model::TextEncoderConfig c = model::TextEncoderConfig::scratch(vocabSize);
-    c.t5.dModel = 32;
-    c.t5.dKv = 8;
-    c.t5.numHeads = 4;
-    c.t5.dFf = 64;
-    c.t5.numLayers = 1;
-    c.t5.dropoutRate = 0.0;
-    return c;
-}
-
-model::TransformerConfig tinyTransformer(const model::TokenizerConfig& tokenizer, int textDim) {
-    model::TransformerConfig c;
-    c.codebookSize = tokenizer.codebookSize;
-    c.layout = tokenizer.layout();
-    c.textDim = textDim;
-    c.tokenEmbeddingDim = 32;
-    c.modelDim = 64;
-    c.layers = 2;
-    c.heads = 4;
-    c.feedForwardDim = 128;
-    c.dropout = 0.0;
-    c.maxPositions = 128;
-    return c;
-}
+using test::tinyTrainerText;
+using test::tinyTrainerTransformer;
 
 struct Fixture {
     test::TrainerData t = test::trainerData();
@@ -55,13 +32,13 @@ struct Fixture {
         tokenizer->forward(batch.features, batch.lengths);
         const auto model = test::trainTestTokenizer(test::scratchDir(), 120);
         const model::SentencePiece pieces = model::SentencePiece::load(model);
-        text = model::TextEncoder(tinyText(pieces.vocabSize()), pieces);
+        text = model::TextEncoder(tinyTrainerText(pieces.vocabSize()), pieces);
     }
 };
 
 TEST(TransformerTrainer, OverfitsOneBatchAndTrainsTheTextEncoderJointly) {
     Fixture f;
-    TransformerTrainer trainer(tinyTransformer(f.tokenizer->config(), 32), f.tokenizer, f.text, f.t.data, f.options);
+    TransformerTrainer trainer(tinyTrainerTransformer(f.tokenizer->config(), 32), f.tokenizer, f.text, f.t.data, f.options);
     ASSERT_EQ(trainer.modules().size(), 2u);
     const TokenBatch batch = trainer.tokensOf(trainer.batcher().batch(0, 4));
     EXPECT_EQ(batch.tokens.sizes(), (std::vector<int64_t>{4, 4 + 8 + 16}));
@@ -88,17 +65,17 @@ TEST(TransformerTrainer, OverfitsOneBatchAndTrainsTheTextEncoderJointly) {
 
 TEST(TransformerTrainer, ConfigMustMatchTheTokenizerAndTextEncoder) {
     Fixture f;
-    model::TransformerConfig wrongText = tinyTransformer(f.tokenizer->config(), 48);
+    model::TransformerConfig wrongText = tinyTrainerTransformer(f.tokenizer->config(), 48);
     try {
         TransformerTrainer(wrongText, f.tokenizer, f.text, f.t.data, f.options);
         FAIL() << "no error";
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("field 'text_dim'"), std::string::npos) << e.what();
     }
-    model::TransformerConfig wrongCodes = tinyTransformer(f.tokenizer->config(), 32);
+    model::TransformerConfig wrongCodes = tinyTrainerTransformer(f.tokenizer->config(), 32);
     wrongCodes.codebookSize = 64;
     EXPECT_THROW(TransformerTrainer(wrongCodes, f.tokenizer, f.text, f.t.data, f.options), Error);
-    model::TransformerConfig wrongLayout = tinyTransformer(f.tokenizer->config(), 32);
+    model::TransformerConfig wrongLayout = tinyTrainerTransformer(f.tokenizer->config(), 32);
     wrongLayout.layout = {{2, 1}, 16};
     EXPECT_THROW(TransformerTrainer(wrongLayout, f.tokenizer, f.text, f.t.data, f.options), Error);
 }
