@@ -221,10 +221,11 @@ void runTokenizer(const EvalTokenizerArgs& a) {
     std::printf("%s split: %d clips (%.2f h; %d shorter than one frame unit skipped), scales", a.split.c_str(), r.clips,
                 r.seconds / 3600.0, r.skippedClips);
     for (int scale : tokenizer->config().scales) std::printf(" %d", scale);
-    std::printf("\n%-24s %12s %14s %16s\n", "decoded scales", "tokens/s", "MPJPE cm", "body MPJPE cm");
+    std::printf("\n%-24s %12s %14s %16s %18s\n", "decoded scales", "tokens/s", "MPJPE cm", "body MPJPE cm",
+                "stepping (planted)");
     for (const train::ScalePrefixError& e : r.prefixes)
-        std::printf("%-24s %12.2f %14.2f %16.2f\n", ("coarsest " + std::to_string(e.scales)).c_str(), e.tokensPerSecond,
-                    e.mpjpeCm, e.bodyMpjpeCm);
+        std::printf("%-24s %12.2f %14.2f %16.2f %10d (%d) / %d\n", ("coarsest " + std::to_string(e.scales)).c_str(),
+                    e.tokensPerSecond, e.mpjpeCm, e.bodyMpjpeCm, e.stillStepping, e.steppingPlanted, r.gait.steppingClips);
     const train::GaitKept& g = r.gait;
     std::printf("gait (all scales): of %d stepping clips %d still step, %d with feet planted; median foot skate "
                 "%.1f -> %.1f cm/s (%.1f planted), median speed %.2f -> %.2f m/s\n",

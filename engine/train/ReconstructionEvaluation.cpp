@@ -22,14 +22,8 @@ struct GaitSamples {
     int stillStepping = 0, steppingPlanted = 0;
     std::vector<double> truthSkate, guessSkate, plantedSkate, truthSpeed, guessSpeed;
 
-    // `decoded`: the reconstruction's de-normalised rows, whose contact dims say where to plant `guess`.
-    void add(const motion::Motion& truth, const motion::Motion& guess, const features::FeatureRows& decoded,
-             const timeline::FootPlanter& planter) {
-        const data::MotionFacts t = data::analyseMotion(truth);
-        if (!t.stepping) return;
-        motion::Motion planted = guess;
-        planter.plant(planted, timeline::FootPlanter::contacts(decoded));
-        const data::MotionFacts g = data::analyseMotion(guess), p = data::analyseMotion(planted);
+    // `t`: the facts of a stepping clip; `g` and `p`: of its reconstruction, raw and planted.
+    void add(const data::MotionFacts& t, const data::MotionFacts& g, const data::MotionFacts& p) {
         stillStepping += g.stepping ? 1 : 0;
         steppingPlanted += p.stepping ? 1 : 0;
         truthSkate.push_back(t.footSkateCmPerSecond);
@@ -72,6 +66,7 @@ ReconstructionReport evaluateReconstruction(model::MotionTokenizer& tokenizer, c
         const std::vector<torch::Tensor> tokens = tokenizer->encode(input, lengths);
         const motion::Motion truth = decodeNormalisedRows(rows, stats, codec);
         const motion::Motion truthBody = rootAtOrigin(truth);
+        const data::MotionFacts truthFacts = data::analyseMotion(truth);
         for (int k = 1; k <= scaleCount; ++k) {
             std::vector<torch::Tensor> prefix = tokens;
             for (int i = k; i < scaleCount; ++i) prefix[static_cast<size_t>(i)] = torch::full_like(tokens[static_cast<size_t>(i)], -1);
@@ -80,7 +75,14 @@ ReconstructionReport evaluateReconstruction(model::MotionTokenizer& tokenizer, c
             ScalePrefixError& e = report.prefixes[static_cast<size_t>(k - 1)];
             e.mpjpeCm += features::comparePositions(truth, guess).meanCm;
             e.bodyMpjpeCm += features::comparePositions(truthBody, rootAtOrigin(guess)).meanCm;
-            if (k == scaleCount) gait.add(truth, guess, decoded, planter);
+            if (!truthFacts.stepping) continue;
+            // Planted where the reconstruction's own contact dims say its feet are down.
+            motion::Motion planted = guess;
+            planter.plant(planted, timeline::FootPlanter::contacts(decoded));
+            const data::MotionFacts guessFacts = data::analyseMotion(guess), plantedFacts = data::analyseMotion(planted);
+            e.stillStepping += guessFacts.stepping ? 1 : 0;
+            e.steppingPlanted += plantedFacts.stepping ? 1 : 0;
+            if (k == scaleCount) gait.add(truthFacts, guessFacts, plantedFacts);
         }
         ++report.clips;
         report.seconds += static_cast<double>(frames) / data::kDatasetFps;

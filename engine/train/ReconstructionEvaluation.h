@@ -16,7 +16,8 @@
 // median over those clips of the foot skate and of the root's mean ground speed, truth beside
 // reconstruction; and the same with the reconstruction's feet planted where its own contact dims
 // say (FootPlanter, as generation does). A tokenizer that loses the steps caps every generated walk,
-// whatever the text.
+// whatever the text. The stepping counts are given for every prefix of scales too: a coarse scale
+// that keeps the steps is one the transformer can plan them in.
 #include <vector>
 
 #include "engine/features/FeatureCodec.h"
@@ -31,6 +32,8 @@ struct ScalePrefixError {
     double tokensPerSecond = 0.0;  // tokens of those scales per second of motion at the dataset fps
     double mpjpeCm = 0.0;
     double bodyMpjpeCm = 0.0;
+    int stillStepping = 0;         // of the GaitKept::steppingClips, those whose decode from these scales steps
+    int steppingPlanted = 0;       // ... with its feet planted
 };
 
 struct GaitKept {

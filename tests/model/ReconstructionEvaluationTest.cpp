@@ -69,6 +69,13 @@ TEST(ReconstructionEvaluation, AWalkingClipIsJudgedByItsOwnStepsAndPlantingStops
     EXPECT_LE(r.gait.stillStepping, 1);
     EXPECT_LE(r.gait.steppingPlanted, 1);
     EXPECT_LE(r.gait.plantedFootSkateCmPerSecond, r.gait.reconstructionFootSkateCmPerSecond + 1e-3);
+    // Every prefix of scales is judged too; the last one is the gait above.
+    for (const ScalePrefixError& e : r.prefixes) {
+        EXPECT_LE(e.stillStepping, r.gait.steppingClips);
+        EXPECT_LE(e.steppingPlanted, r.gait.steppingClips);
+    }
+    EXPECT_EQ(r.prefixes.back().stillStepping, r.gait.stillStepping);
+    EXPECT_EQ(r.prefixes.back().steppingPlanted, r.gait.steppingPlanted);
 }
 
 TEST(ReconstructionEvaluation, AnEmptySplitGivesZerosNotNaNs) {
