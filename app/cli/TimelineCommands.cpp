@@ -1,7 +1,7 @@
 // momask timeline build "PROMPT 1" "PROMPT 2" ... -o PROJECT.momask [--transition cut|blend|inbetween]
 //                       [--window S] [--seconds S] [--seed N] [--steps L] [--cfg S] [--model DIR]
 // momask timeline report PROJECT.momask
-// momask inpaint IN.bvh --from S --to S "PROMPT" -o OUT.bvh [--seed N] [--steps L] [--model DIR]
+// momask inpaint IN.bvh --from S --to S "PROMPT" -o OUT.bvh [--keep-scales N] [--seed N] [--steps L] [--model DIR]
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -80,6 +80,7 @@ void build(const BuildArgs& a) {
 struct InpaintArgs {
     std::string in, out, prompt, model;
     double from = 0.0, to = 0.0;
+    int keepScales = 0;
     generate::DecodeOptions decoding;
 };
 
@@ -92,6 +93,7 @@ void inpaint(const InpaintArgs& a) {
     r.lastFrame = static_cast<int>(std::lround(a.to * fps));
     r.prompt = a.prompt;
     r.options.decoding = a.decoding;
+    r.keepScales = a.keepScales;
     const generate::GenerationResult g = generator.inpaint(r);
     const motion::Motion& out = g.motions.front().motion;
     double outside = 0.0, inside = 0.0;
@@ -160,6 +162,9 @@ void addTimelineCommands(CLI::App& app) {
     inpaintCmd->add_option("--from", i.from, "start of the range, seconds")->required();
     inpaintCmd->add_option("--to", i.to, "end of the range, seconds")->required();
     inpaintCmd->add_option("-o,--out", i.out, "output BVH")->required();
+    inpaintCmd->add_option("--keep-scales", i.keepScales,
+                           "inside the range too, keep the clip's tokens of the coarsest N scales: regenerate only the detail")
+        ->check(CLI::NonNegativeNumber);
     inpaintCmd->add_option("--seed", i.decoding.seed, "random seed");
     inpaintCmd->add_option("--steps", i.decoding.steps, "decoding steps")->check(CLI::Range(1, 1000));
     inpaintCmd->add_option("--model", i.model, "model directory (default: the shipped one)");
