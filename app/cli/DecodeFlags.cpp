@@ -13,6 +13,8 @@ void addDecodeFlags(CLI::App& cmd, generate::DecodeOptions& decoding) {
         ->check(CLI::Range(0.0, 0.999));
     cmd.add_flag("--coarse-to-fine", decoding.coarseToFine,
                  "decode the scales one after another, coarse first, each with --steps steps");
+    cmd.add_flag("--time-order", decoding.timeOrder,
+                 "fix the slots earliest first (left to right) instead of the most confident first");
 }
 
 }  // namespace momask::cli

@@ -11,6 +11,8 @@
 //   masked (the coarser ones given, as decoding with them kept starts), one conditional forward:
 //   the top-1 accuracy of scale i's tokens, against always guessing that scale's most frequent code
 //   in these clips.
+//   --show-tokens N: for the first N clips, the clip's own coarsest-scale codes and those one plain
+//   decode (MaskedDecoder, the same options) makes from the caption, as two rows of numbers.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -22,6 +24,7 @@
 #include "engine/data/MotionFacts.h"
 #include "engine/data/Split.h"
 #include "engine/generate/Generator.h"
+#include "engine/generate/MaskedDecoder.h"
 #include "engine/model/ModelDirectory.h"
 #include "engine/model/MotionTokenizer.h"
 #include "engine/model/SlotMask.h"
@@ -36,7 +39,7 @@ namespace fs = std::filesystem;
 
 struct EvalScalesArgs {
     std::string data, model, split = "val";
-    int clips = 40, samples = 2, threads = 2;
+    int clips = 40, samples = 2, threads = 2, showTokens = 0;
     generate::DecodeOptions decoding;
 };
 
@@ -101,6 +104,29 @@ struct ScaleAccuracy {
     }
 };
 
+std::string codesOf(const torch::Tensor& tokens, const model::TokenLayout& layout, int64_t count) {
+    std::string out;
+    for (int64_t j = 0; j < count; ++j) out += " " + std::to_string(tokens[0][layout.firstSlot(0) + j].item<int64_t>());
+    return out;
+}
+
+// The clip's own coarsest-scale codes beside a plain decode's from `caption` (--show-tokens).
+void showCoarseTokens(model::MotionModel& m, const torch::Tensor& rows, const std::string& caption,
+                      const generate::DecodeOptions& decoding) {
+    torch::InferenceMode inference;
+    const model::TokenLayout& layout = m.transformer()->config().layout;
+    const torch::Tensor lengths = torch::full({1}, rows.size(0), torch::kInt64);
+    const torch::Tensor own =
+        model::flattenTokens(m.tokenizer()->encode(rows.unsqueeze(0).to(m.device()), lengths.to(m.device())), layout).cpu();
+    const model::TextFeatures text = m.textEncoder()->encode({caption});
+    generate::DecodeRequest request{text.features, text.padding,
+                                    torch::div(lengths, m.tokenizer()->config().downFactor(), "floor"), {}, {}};
+    const torch::Tensor made = generate::MaskedDecoder(m.transformer(), decoding).decode(request).tokens;
+    const int64_t count = layout.validTokens(0, static_cast<int>(request.latentLengths[0].item<int64_t>()));
+    std::printf("\"%s\"\n  own: %s\n  made:%s\n", caption.c_str(), codesOf(own, layout, count).c_str(),
+                codesOf(made, layout, count).c_str());
+}
+
 const std::string& shortestCaption(const train::FeatureClip& clip) {
     return *std::min_element(clip.captions.begin(), clip.captions.end(),
                              [](const std::string& a, const std::string& b) { return a.size() < b.size(); });
@@ -134,6 +160,8 @@ void run(const EvalScalesArgs& a) {
         request.lastFrame = static_cast<int>(frames);
         request.prompt = shortestCaption(clip);
         accuracy.add(*motionModel, clip.rows.narrow(0, 0, frames), request.prompt);
+        if (truth.motions <= a.showTokens)
+            showCoarseTokens(*motionModel, clip.rows.narrow(0, 0, frames), request.prompt, a.decoding);
         request.options.decoding = a.decoding;
         request.options.samplesPerPrompt = a.samples;
         request.options.rewordPrompts = false;
@@ -170,6 +198,8 @@ void addEvalScalesCommand(CLI::App& evalGroup) {
     cmd->add_option("--clips", a.clips, "stepping clips to regenerate")->check(CLI::Range(1, 10000));
     cmd->add_option("--samples", a.samples, "motions per clip and number of kept scales")->check(CLI::Range(1, 64));
     cmd->add_option("--seed", a.decoding.seed, "random seed");
+    cmd->add_option("--show-tokens", a.showTokens, "print the coarsest scale's codes, own and generated, of the first N clips")
+        ->check(CLI::Range(0, 10000));
     addDecodeFlags(*cmd, a.decoding);
     cmd->add_option("--threads", a.threads, "CPU threads")->check(CLI::PositiveNumber);
     cmd->callback([] { run(a); });

@@ -1,9 +1,9 @@
 // momask train tokenizer|transformer|refiner|evaluator --data DIR --model DIR [--steps N] [--batch B] [--minutes M]
 //              [--resume] [--threads T] [--config JSON|FILE] [--t5 DIR]
 // momask finetune --base MODEL_DIR --data DIR --out MODEL_DIR [--replay DIR] [--evaluator DIR] [--replay-share S] [--val-share V]
-//                 [--steps N] [--minutes M] [--lr LR] [--threads T] [--resume]
+//                 [--steps N] [--minutes M] [--lr LR] [--threads T] [--batch B] [--resume]
 // Ctrl-C stops cleanly after the current step with a checkpoint (a second Ctrl-C kills).
-// Data-parallel: `momask train` started by torchrun's environment contract (RANK, WORLD_SIZE,
+// Data-parallel: `momask train` or `momask finetune` started by torchrun's environment contract (RANK, WORLD_SIZE,
 // MASTER_ADDR, MASTER_PORT; engine/train/DataParallel.h) is one rank of a run; rank 0 prints and
 // writes, the others are silent. scripts/train-distributed.sh N starts N ranks on this machine.
 #include <atomic>
@@ -50,6 +50,17 @@ nlohmann::json parseOverrides(const std::string& text) {
     }
 }
 
+// This process's rank of the data-parallel run the environment describes (DataParallel.h), or null.
+std::unique_ptr<train::DataParallel> joinLaunch() {
+    const std::optional<train::DistributedLaunch> launch = train::DistributedLaunch::fromEnvironment();
+    if (!launch) return nullptr;
+    auto parallel = std::make_unique<train::DataParallel>(*launch);
+    std::fprintf(stderr, "rank %d of %d (local rank %d), store %s:%d, collective timeout %lld s\n", launch->rank, launch->worldSize,
+                 launch->localRank, launch->masterAddress.c_str(), launch->masterPort,
+                 static_cast<long long>(launch->timeout.count() / 1000));
+    return parallel;
+}
+
 void run(train::Stage stage, const TrainArgs& a) {
     train::StageRequest request;
     request.data = a.data;
@@ -62,15 +73,9 @@ void run(train::Stage stage, const TrainArgs& a) {
     request.resume = a.resume;
     request.hfT5 = a.t5;
     request.cancel = &interrupted;
-    std::unique_ptr<train::DataParallel> parallel;
-    if (const std::optional<train::DistributedLaunch> launch = train::DistributedLaunch::fromEnvironment()) {
-        parallel = std::make_unique<train::DataParallel>(*launch);
-        request.parallel = parallel.get();
-        if (launch->rank > 0) request.console = nullptr;
-        std::fprintf(stderr, "rank %d of %d (local rank %d), store %s:%d, collective timeout %lld s\n", launch->rank,
-                     launch->worldSize, launch->localRank, launch->masterAddress.c_str(), launch->masterPort,
-                     static_cast<long long>(launch->timeout.count() / 1000));
-    }
+    const std::unique_ptr<train::DataParallel> parallel = joinLaunch();
+    request.parallel = parallel.get();
+    if (parallel && parallel->rank() > 0) request.console = nullptr;
     std::signal(SIGINT, onInterrupt);
     const train::StageReport report = train::runStage(stage, request);
     std::signal(SIGINT, SIG_DFL);
@@ -115,12 +120,14 @@ void printScores(const char* where, const train::ModelScores& s) {
 }
 
 void runFineTune(train::FineTuneRequest request) {
-    if (train::DistributedLaunch::fromEnvironment())
-        throw Error("momask finetune runs in one process (WORLD_SIZE is set): train data-parallel with `momask train transformer`");
+    const std::unique_ptr<train::DataParallel> parallel = joinLaunch();
+    request.parallel = parallel.get();
+    if (parallel && parallel->rank() > 0) request.console = nullptr;
     request.cancel = &interrupted;
     std::signal(SIGINT, onInterrupt);
     const train::FineTuneReport report = train::fineTune(request);
     std::signal(SIGINT, SIG_DFL);
+    if (parallel && parallel->rank() > 0) return;
     const train::TrainingResult& r = report.stage.result;
     std::printf("finetune: %s at step %lld/%lld in %s\n", train::stopReasonName(r.reason), static_cast<long long>(r.step),
                 static_cast<long long>(report.stage.options.steps), train::formatDuration(r.seconds).c_str());
@@ -158,7 +165,10 @@ void addFineTuneCommand(CLI::App& app) {
     cmd->add_option("--steps", request.steps, "optimiser steps")->check(CLI::PositiveNumber)->capture_default_str();
     cmd->add_option("--minutes", request.minutes, "time budget (stops cleanly with a checkpoint)")->check(CLI::NonNegativeNumber)->capture_default_str();
     cmd->add_option("--lr", request.learningRate, "peak learning rate")->check(CLI::PositiveNumber)->capture_default_str();
-    cmd->add_option("--threads", request.threads, "CPU threads for torch")->check(CLI::PositiveNumber)->capture_default_str();
+    cmd->add_option("--threads", request.threads, "CPU threads for torch, per rank of a data-parallel run")
+        ->check(CLI::PositiveNumber)->capture_default_str();
+    cmd->add_option("--batch", request.batchSize, "clips per batch, per rank of a data-parallel run (default: the base model's)")
+        ->check(CLI::PositiveNumber);
     cmd->add_flag("--resume", request.resume, "continue a stopped fine-tune in --out");
     cmd->callback([] {
         request.base = base;

@@ -13,6 +13,8 @@ struct DecodeOptions {
     double choiceTemperature = 0.0;  // >= 0: Gumbel noise on the re-masking ranking (MaskGIT); 0 = greedy
     bool coarseToFine = false;   // decode one scale after another, coarse first, `steps` steps each, the
                                  // finer scales masked meanwhile (MaskedDecoder.h); false: all at once
+    bool timeOrder = false;      // fix the earliest slots first (TokenLayout::slotTime, coarse first on ties)
+                                 // instead of the most confident: semi-autoregressive in time
     uint64_t seed = 100039;      // released eval seed
 
     void validate() const;  // throws momask::Error naming the option

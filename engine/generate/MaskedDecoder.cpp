@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "engine/model/EvalModeScope.h"
 #include "engine/model/MaskingSchedule.h"
@@ -20,6 +21,16 @@ constexpr double kFixedScore = 1e5;
 torch::Tensor gumbelNoise(torch::IntArrayRef shape, torch::Generator& generator) {
     const torch::Tensor u = torch::rand(shape, generator, torch::kFloat32);
     return -torch::log(torch::clamp_min(-torch::log(torch::clamp_min(u, 1e-20)), 1e-20));
+}
+
+// [1, S] float64 ranking of DecodeOptions::timeOrder: -slotTime, a coarser scale ahead at equal times
+// (ranks < 0 > -kFixedScore: higher = fixed first).
+torch::Tensor earliestFirst(const model::TokenLayout& layout) {
+    std::vector<double> rank(static_cast<size_t>(layout.totalSlots()));
+    for (int slot = 0; slot < layout.totalSlots(); ++slot) {
+        rank[static_cast<size_t>(slot)] = -layout.slotTime(slot) - 1e-3 * layout.scaleOf(slot) - 1.0;
+    }
+    return torch::tensor(rank, torch::kFloat64).unsqueeze(0);
 }
 
 std::shared_ptr<const GenerationProgress> snapshot(const model::TokenLayout& layout, const torch::Tensor& tokens,
@@ -107,6 +118,7 @@ DecodeResult MaskedDecoder::decode(const DecodeRequest& request, const ProgressC
         const std::vector<double> times = model::decodingTimes(options_.steps);
         const int64_t topK = topKCodes(options_.topKRatio, codebook);
         const torch::Tensor slotScale = model::slotScaleIndex(layout).unsqueeze(0);
+        const torch::Tensor timeRank = earliestFirst(layout);
         const int stages = options_.coarseToFine ? layout.scaleCount() : 1;
         const int totalSteps = stages * options_.steps;
 
@@ -136,7 +148,11 @@ DecodeResult MaskedDecoder::decode(const DecodeRequest& request, const ProgressC
                 if (step + 1 < options_.steps) {
                     const double noise = options_.choiceTemperature * (1.0 - times[static_cast<size_t>(step + 1)]);
                     torch::Tensor rank = torch::log(torch::clamp_min(confidence.to(torch::kFloat64), 1e-30));
-                    if (noise > 0.0) rank = rank + noise * gumbelNoise(rank.sizes(), generator).to(torch::kFloat64);
+                    if (options_.timeOrder) {
+                        rank = timeRank.expand_as(rank);
+                    } else if (noise > 0.0) {
+                        rank = rank + noise * gumbelNoise(rank.sizes(), generator).to(torch::kFloat64);
+                    }
                     const torch::Tensor score = torch::where(remask, rank, torch::full_like(rank, kFixedScore));
                     const torch::Tensor k =
                         model::maskCounts(torch::tensor(times[static_cast<size_t>(step + 1)], torch::kFloat64), freeCount);

@@ -12,6 +12,10 @@
 // t' the next step's time (MaskGIT's choice temperature): with c > 0 the early steps fix a random
 // mix of likely slots instead of always the most confident ones, so samples of one prompt differ;
 // the noise fades to 0 at the last step. c = 0 ranks by confidence alone.
+// timeOrder: the ranking is by time instead, -slotTime (coarse first at equal times): each step
+// fixes the earliest of the slots still free and re-predicts the later ones given them, left to
+// right, so no two far-apart slots are committed before the ones between them (choiceTemperature
+// is then unused).
 // coarseToFine: the schedule above runs once per scale, coarse first, over that scale's free slots
 // (Nv of that scale), with the finer scales' slots MASK until their turn and the coarser ones fixed:
 // L steps per scale. Otherwise it runs once over the free slots of every scale (the reference code).

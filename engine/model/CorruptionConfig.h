@@ -11,6 +11,8 @@ struct CorruptionConfig {
     double conditionDropProb = 0.1;  // per sample: zero the text features (cfg cond_drop_prob 0.1)
     double scaleMaskProb = 0.0;      // per sample: mask by scale instead (TokenCorruption.h); not in the
                                      // reference code, 0 there
+    double spanMaskProb = 0.0;       // per sample: mask one span of time in every scale instead
+                                     // (TokenCorruption.h); not in the reference code, 0 there
 };
 
 }  // namespace momask::model

@@ -222,8 +222,8 @@ TrainingLoss MaskedTransformerImpl::trainingLoss(const torch::Tensor& tokens, co
         throw Error("training rows [" + std::to_string(rows.first) + ", " + std::to_string(rows.first + rows.count) +
                     ") of a batch of " + std::to_string(batch));
     }
-    const CorruptedTokens all = corruptTokens(targets, valid, config_.codebookSize, config_.corruption, generator,
-                                              slotScaleIndex(config_.layout).to(tokens.device()));
+    const CorruptedTokens all =
+        corruptTokens(targets, valid, config_.codebookSize, config_.corruption, generator, &config_.layout);
     const int64_t batchMasked = all.maskSet.sum().item<int64_t>();
     const torch::Tensor mine = targets.narrow(0, rows.first, rows.count);
     const torch::Tensor inputs = all.inputs.narrow(0, rows.first, rows.count);

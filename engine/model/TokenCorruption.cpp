@@ -1,6 +1,9 @@
 #include "engine/model/TokenCorruption.h"
 
+#include <vector>
+
 #include "engine/model/MaskingSchedule.h"
+#include "engine/model/SlotMask.h"
 #include "engine/util/Error.h"
 
 namespace momask::model {
@@ -26,13 +29,34 @@ torch::Tensor scaleMaskSet(const torch::Tensor& valid, const torch::Tensor& slot
     return own.logical_and(rank < k.unsqueeze(1)).logical_or(valid.logical_and(scaleOf > chosen));
 }
 
+// The span mask set of every sample (TokenCorruption.h), [B, S] bool within `valid`.
+torch::Tensor spanMaskSet(const torch::Tensor& valid, const TokenLayout& layout, torch::Generator& generator) {
+    const int64_t batch = valid.size(0), slots = valid.size(1);
+    const torch::Device device = valid.device();
+    std::vector<float> first(static_cast<size_t>(slots)), end(static_cast<size_t>(slots));
+    for (int slot = 0; slot < slots; ++slot) {
+        const int i = layout.scaleOf(slot), f = layout.scales[static_cast<size_t>(i)];
+        first[static_cast<size_t>(slot)] = static_cast<float>(f * (slot - layout.firstSlot(i)));
+        end[static_cast<size_t>(slot)] = first[static_cast<size_t>(slot)] + static_cast<float>(f);
+    }
+    const torch::Tensor slotFirst = torch::tensor(first).to(device).view({1, slots});
+    const torch::Tensor slotEnd = torch::tensor(end).to(device).view({1, slots});
+    const int finest = layout.scaleCount() - 1;
+    const torch::Tensor n = valid.narrow(1, layout.firstSlot(finest), layout.slots(finest)).sum(1);   // factor 1
+    const torch::Tensor width = maskCounts(uniform({batch}, generator, device), n);
+    const torch::Tensor start = torch::floor(uniform({batch}, generator, device) * (n - width + 1).to(torch::kFloat32));
+    const torch::Tensor stop = start + width.to(torch::kFloat32);
+    return valid.logical_and(slotFirst < stop.unsqueeze(1)).logical_and(slotEnd > start.unsqueeze(1));
+}
+
 }  // namespace
 
 CorruptedTokens corruptTokens(const torch::Tensor& tokens, const torch::Tensor& valid, int64_t codebookSize,
                               const CorruptionConfig& config, torch::Generator& generator,
-                              const torch::Tensor& slotScale) {
-    if (config.scaleMaskProb > 0.0 && (!slotScale.defined() || slotScale.dim() != 1 || slotScale.size(0) != tokens.size(1)))
-        throw Error("corruptTokens: scale masking needs the scale index of each of the " + std::to_string(tokens.size(1)) + " slots");
+                              const TokenLayout* layout) {
+    if ((config.scaleMaskProb > 0.0 || config.spanMaskProb > 0.0) &&
+        (layout == nullptr || layout->totalSlots() != tokens.size(1)))
+        throw Error("corruptTokens: scale and span masking need the layout of the " + std::to_string(tokens.size(1)) + " slots");
     const int64_t batch = tokens.size(0);
     const int64_t slots = tokens.size(1);
     const torch::Device device = tokens.device();
@@ -52,7 +76,11 @@ CorruptedTokens corruptTokens(const torch::Tensor& tokens, const torch::Tensor& 
     const torch::Tensor dropCondition = uniform({batch}, generator, device) < config.conditionDropProb;
     if (config.scaleMaskProb > 0.0) {
         const torch::Tensor byScale = uniform({batch}, generator, device) < config.scaleMaskProb;
-        maskSet = torch::where(byScale.unsqueeze(1), scaleMaskSet(valid, slotScale, generator), maskSet);
+        maskSet = torch::where(byScale.unsqueeze(1), scaleMaskSet(valid, slotScaleIndex(*layout), generator), maskSet);
+    }
+    if (config.spanMaskProb > 0.0) {
+        const torch::Tensor bySpan = uniform({batch}, generator, device) < config.spanMaskProb;
+        maskSet = torch::where(bySpan.unsqueeze(1), spanMaskSet(valid, *layout, generator), maskSet);
     }
 
     torch::Tensor inputs = tokens.clone();

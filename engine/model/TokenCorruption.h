@@ -13,11 +13,18 @@
 // alone learns to copy neighbours within a scale and reads the coarser scales hardly at all
 // (`momask eval scales`, docs/RESULTS.md). Its random numbers are drawn after all the others, so
 // scaleMaskProb 0 draws exactly the reference corruption.
+// With spanMaskProb a sample's mask set is one span of time instead (drawn after the by-scale one,
+// and replacing it): w = clamp(round(n cos(pi tau'' / 2)), 1, n) latent frames of the n valid ones
+// (the same cosine ratio), starting at a uniform frame in [0, n - w], and every valid slot of every
+// scale whose frames [f k, f k + f) overlap it. A slot inside a span has no visible neighbour to
+// copy, in its own scale or another: the model must carry the motion across the span from its edges
+// and the text, the gait's phase included, which is what the first decoding steps ask of it.
 #include <torch/torch.h>
 
 #include <cstdint>
 
 #include "engine/model/CorruptionConfig.h"
+#include "engine/model/TokenLayout.h"
 
 namespace momask::model {
 
@@ -30,10 +37,10 @@ struct CorruptedTokens {
 // tokens [B, S] int64 (codes < codebookSize on valid slots; PAD elsewhere, left unchanged),
 // valid [B, S] bool. Codes are drawn from [0, codebookSize); MASK = codebookSize. Every random number
 // comes from `generator` (a CPU generator), so a seed reproduces the corruption exactly.
-// slotScale [S] int64: the scale index of every slot (SlotMask.h's slotScaleIndex), required when
-// config.scaleMaskProb > 0 (throws momask::Error otherwise).
+// layout: the slots' scales and frames, required when config.scaleMaskProb or spanMaskProb > 0
+// (throws momask::Error otherwise; S must then be layout->totalSlots()).
 CorruptedTokens corruptTokens(const torch::Tensor& tokens, const torch::Tensor& valid, int64_t codebookSize,
                               const CorruptionConfig& config, torch::Generator& generator,
-                              const torch::Tensor& slotScale = {});
+                              const TokenLayout* layout = nullptr);
 
 }  // namespace momask::model

@@ -77,6 +77,7 @@ void TransformerConfig::validate(const std::string& where) const {
     requireProbability(corruption.perturbProb, corruptionWhere, "perturb_prob");
     requireProbability(corruption.conditionDropProb, corruptionWhere, "condition_drop_prob");
     requireProbability(corruption.scaleMaskProb, corruptionWhere, "scale_mask_prob");
+    requireProbability(corruption.spanMaskProb, corruptionWhere, "span_mask_prob");
 }
 
 nlohmann::json toJson(const TransformerConfig& config) {
@@ -99,7 +100,8 @@ nlohmann::json toJson(const TransformerConfig& config) {
           {"mask_prob", config.corruption.maskProb},
           {"perturb_prob", config.corruption.perturbProb},
           {"condition_drop_prob", config.corruption.conditionDropProb},
-          {"scale_mask_prob", config.corruption.scaleMaskProb}}},
+          {"scale_mask_prob", config.corruption.scaleMaskProb},
+          {"span_mask_prob", config.corruption.spanMaskProb}}},
     };
 }
 
@@ -129,6 +131,7 @@ TransformerConfig transformerConfigFromJson(const nlohmann::json& json, const st
     config.corruption.perturbProb = corruption.get<double>("perturb_prob");
     config.corruption.conditionDropProb = corruption.get<double>("condition_drop_prob");
     config.corruption.scaleMaskProb = corruption.getOr<double>("scale_mask_prob", 0.0);   // absent before 2026-12-22
+    config.corruption.spanMaskProb = corruption.getOr<double>("span_mask_prob", 0.0);     // absent before 2026-12-22
     corruption.rejectUnknown();
     reader.rejectUnknown();
     config.validate(where);

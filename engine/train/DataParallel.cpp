@@ -222,9 +222,11 @@ void DataParallel::barrier(const std::string& what) {
     group_->collective(what, [&] { return group_->group->barrier(); });
 }
 
-void DataParallel::announce(const std::string& key) { group_->store->set(announcementKey(key, rank()), std::vector<uint8_t>{1}); }
+void DataParallel::announce(const std::string& key, const std::string& value) {
+    group_->store->set(announcementKey(key, rank()), std::vector<uint8_t>(value.begin(), value.end()));
+}
 
-void DataParallel::awaitRank(int rank, const std::string& key, std::chrono::seconds limit) {
+std::string DataParallel::awaitRank(int rank, const std::string& key, std::chrono::seconds limit) {
     Group& g = *group_;
     const std::string who = "rank " + std::to_string(rank);
     const auto start = std::chrono::steady_clock::now();
@@ -232,7 +234,10 @@ void DataParallel::awaitRank(int rank, const std::string& key, std::chrono::seco
     auto lastCheck = start;
     while (true) {
         try {
-            if (g.store->check({announcementKey(key, rank)})) return;
+            if (g.store->check({announcementKey(key, rank)})) {
+                const std::vector<uint8_t> value = g.store->get(announcementKey(key, rank));
+                return {value.begin(), value.end()};
+            }
             if (g.store->check({failedKey(rank)})) throw Error(who + " failed with an error of its own");
             const auto now = std::chrono::steady_clock::now();
             if (now - lastCheck >= 4 * kHeartbeatPeriod) {

@@ -62,10 +62,11 @@ public:
     // Returns when every rank has called it (up to the timeout).
     void barrier(const std::string& what);
     // For slow work before the first collective (preparing data in a shared folder): this rank
-    // announces it is done with `key`; awaitRank returns once rank `rank` has announced `key`,
-    // waiting up to `limit` (not the collective timeout) while that rank's heartbeat is alive.
-    void announce(const std::string& key);
-    void awaitRank(int rank, const std::string& key, std::chrono::seconds limit);
+    // announces it is done with `key`, with a `value` for the others to read (e.g. the folder it
+    // prepared); awaitRank returns that value once rank `rank` has announced `key`, waiting up to
+    // `limit` (not the collective timeout) while that rank's heartbeat is alive.
+    void announce(const std::string& key, const std::string& value = "done");
+    std::string awaitRank(int rank, const std::string& key, std::chrono::seconds limit);
 
 private:
     struct Group;

@@ -1,5 +1,6 @@
 #include "engine/train/FineTune.h"
 
+#include <chrono>
 #include <cmath>
 #include <ctime>
 #include <set>
@@ -16,6 +17,7 @@
 #include "engine/model/MotionTokenizer.h"
 #include "engine/model/TensorIO.h"
 #include "engine/train/Checkpoint.h"
+#include "engine/train/DataParallel.h"
 #include "engine/train/FeatureClips.h"
 #include "engine/train/TransformerTrainer.h"
 #include "engine/util/AtomicFile.h"
@@ -30,6 +32,8 @@ using nlohmann::json;
 namespace {
 
 constexpr int64_t kWarmupSteps = 20;
+// How long the other ranks of a data-parallel run wait for rank 0 to copy BASE into OUT.
+constexpr std::chrono::seconds kStagingLimit{600};
 
 std::string decimals(double value, int digits) {
     std::ostringstream out;
@@ -127,6 +131,10 @@ std::string today() {
 
 std::string modelCard(const FineTuneRequest& r, const FineTuneReport& report) {
     const StageReport& st = report.stage;
+    const int ranks = r.parallel ? r.parallel->worldSize() : 1;
+    const std::string batch = ranks == 1 ? std::to_string(st.options.batchSize) + " clips"
+                                         : std::to_string(ranks) + " x " + std::to_string(st.options.batchSize) +
+                                               " clips (data-parallel over " + std::to_string(ranks) + " ranks)";
     std::string held;
     for (const std::string& take : report.valTakes) held += (held.empty() ? "" : ", ") + ("`" + take + "`");
     std::string card = "# Fine-tuned model `" + r.out.filename().string() + "`\n\n";
@@ -147,9 +155,9 @@ std::string modelCard(const FineTuneRequest& r, const FineTuneReport& report) {
     card += "The transformer and its text encoder, starting from the parent's weights; the motion tokenizer, feature statistics "
             "and root refiner are the parent's, unchanged. " +
             std::to_string(st.result.step) + " of " + std::to_string(st.options.steps) + " steps of " +
-            std::to_string(st.options.batchSize) + " clips (" + stopReasonName(st.result.reason) + "), peak learning rate " +
+            batch + " (" + stopReasonName(st.result.reason) + "), peak learning rate " +
             decimals(st.options.learningRate, 5) + " after " + std::to_string(st.options.warmupSteps) + " warm-up steps, cosine decay, " +
-            std::to_string(st.options.threads) + " threads: " + formatDuration(st.result.seconds) + ". Validated once, at the end, so the "
+            std::to_string(st.options.threads) + (ranks == 1 ? " threads: " : " threads per rank: ") + formatDuration(st.result.seconds) + ". Validated once, at the end, so the "
             "held-out takes chose no checkpoint.\n\n";
     card += "## Before and after\n\nMasked-token validation of the transformer (fixed batches and masks, the same for both models).\n\n";
     card += "| measured on | metric | parent | fine-tuned | change |\n|---|---|---:|---:|---:|\n";
@@ -193,14 +201,22 @@ FineTuneReport fineTune(const FineTuneRequest& r) {
     if (!report.replay.empty()) requireData(report.replay);
 
     // A new OUT is written in a partial folder beside it and renamed at the end (StagedFolder.h); a
-    // resumed one is written in place, where its checkpoint is.
-    const bool continuing = r.resume && hasCheckpoint(r.out / "training" / "transformer" / "latest");
+    // resumed one is written in place, where its checkpoint is. The other ranks of a data-parallel
+    // run train in the folder rank 0 announces.
+    const bool lead = !r.parallel || r.parallel->rank() == 0;
     std::optional<StagedFolder> staged;
-    if (!continuing) {
-        staged.emplace(r.out, "choose a new directory, or resume a stopped fine-tune into it");
-        copyModelFiles(r.base, staged->path());
+    fs::path work = r.out;
+    if (lead) {
+        const bool continuing = r.resume && hasCheckpoint(r.out / "training" / "transformer" / "latest");
+        if (!continuing) {
+            staged.emplace(r.out, "choose a new directory, or resume a stopped fine-tune into it");
+            copyModelFiles(r.base, staged->path());
+            work = staged->path();
+        }
+        if (r.parallel) r.parallel->announce("finetune folder", work.string());
+    } else {
+        work = r.parallel->awaitRank(0, "finetune folder", kStagingLimit);
     }
-    const fs::path work = staged ? staged->path() : r.out;
 
     StageRequest s;
     s.data = r.data;
@@ -210,15 +226,18 @@ FineTuneReport fineTune(const FineTuneRequest& r) {
     s.steps = r.steps;
     if (r.minutes > 0) s.minutes = r.minutes;
     s.threads = r.threads;
-    s.resume = continuing;
+    if (r.batchSize > 0) s.batchSize = r.batchSize;
+    s.resume = work == r.out;   // OUT itself only when its checkpoint is resumed
     s.cancel = r.cancel;
     s.onProgress = r.onProgress;
-    s.console = r.console;
+    s.console = lead ? r.console : nullptr;
+    s.parallel = r.parallel;
     s.startFromModel = true;
     s.replay = report.replay;
     s.replayShare = report.replay.empty() ? 0.0 : r.replayShare;
     s.takeValFraction = r.valFraction;
     report.stage = runStage(Stage::Transformer, s);
+    if (!lead) return report;
 
     // Scores of both models, on the same clips and batches.
     data::Dataset local = loadStageDataset(r.data, work / "training" / "dataset", nullptr);

@@ -24,6 +24,11 @@
 //      steps, the time and the before/after table.
 // The base data: `replay`, else the folder BASE's config.json records for its transformer when it
 // exists on this machine. Errors (momask::Error) name the folder or file.
+// Data-parallel (`parallel`, DataParallel.h; every rank calls fineTune with the same request, OUT on
+// a folder all of them reach): rank 0 alone checks nothing less but writes everything: it stages OUT
+// (step 1) and announces the folder, where the others then train with it (step 2, TrainingStage.h:
+// global batch = batchSize x ranks, the transformer stage's rules); after training the other ranks
+// return (their report holds the stage only) and rank 0 alone measures, writes MODEL.md and renames.
 #include <atomic>
 #include <cstdint>
 #include <cstdio>
@@ -53,7 +58,9 @@ struct FineTuneRequest {
     double minutes = 15.0;           // time budget (0: none)
     double learningRate = 5e-5;      // peak, after a 20-step warm-up, cosine decay
     int threads = 2;
+    int batchSize = 0;               // clips per batch (per rank when data-parallel); 0: the base's
     bool resume = false;
+    DataParallel* parallel = nullptr;   // null: this process alone
     const std::atomic<bool>* cancel = nullptr;
     std::function<void(const TrainingProgress&)> onProgress;
     std::FILE* console = stderr;

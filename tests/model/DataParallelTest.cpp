@@ -2,7 +2,7 @@
 // test binary again as N ranks (the hidden DataParallelRank.DISABLED_Trains, driven by the
 // environment as torchrun would drive `momask train`), on 127.0.0.1 with a free port, and compares
 // what they leave on disk with a one-process run: on a toy regression (RowTask) and on the tiny
-// transformer stage of the trainer tests (TransformerRun).
+// transformer stage of the trainer tests (TransformerRun); and a fine-tune over two ranks (FineTuneRun).
 #include "engine/train/DataParallel.h"
 #include "engine/train/TrainingLoop.h"
 #include "engine/train/TrainingTask.h"
@@ -30,6 +30,7 @@
 #include "TrainerTestData.h"
 #include "engine/model/TensorIO.h"
 #include "engine/train/Checkpoint.h"
+#include "engine/train/FineTune.h"
 #include "engine/train/TransformerTrainer.h"
 #include "engine/util/Error.h"
 
@@ -107,9 +108,7 @@ struct TransformerRun {
         test::TrainerData t = test::trainerData();
         torch::manual_seed(31);
         model::MotionTokenizer tokenizer(test::tinyTrainerTokenizer());
-        tokenizer->train();   // the first training call initialises the codebook from the data
-        const MotionBatch batch = MotionBatcher(t.data.train, BatcherOptions{64, 16, 64, true, 1}).batch(0, 4);
-        tokenizer->forward(batch.features, batch.lengths);
+        test::initialiseCodebook(tokenizer, t.data);
         model::saveModule(*tokenizer, dir / "tokenizer.safetensors");
         test::trainTestTokenizer(dir, 120, "captions.model");
     }
@@ -132,6 +131,33 @@ struct TransformerRun {
         std::vector<torch::Tensor> flat;
         for (const auto& p : trainer->parameters()) flat.push_back(p.detach().flatten());
         return torch::cat(flat);
+    }
+};
+
+// `momask finetune` of a tiny base model (TinyStageOverrides.h) on the synthetic takes, into
+// DIR/tuned: prepare() writes the base model and both datasets once; request() is what every rank
+// (and the test) passes to fineTune, 4 steps of 2 clips per rank, half of them replayed base data.
+struct FineTuneRun {
+    static void prepare(const fs::path& dir) {
+        test::writeDatasetFolder(dir / "base-data", test::trainerDataset());
+        test::writeDatasetFolder(dir / "local-data", test::trainerDataset(80));
+        test::trainTinyModel(dir / "base-data", dir / "base", 1);
+    }
+
+    static FineTuneRequest request(const fs::path& dir) {
+        FineTuneRequest r;
+        r.base = dir / "base";
+        r.data = dir / "local-data";
+        r.out = dir / "tuned";
+        r.replay = dir / "base-data";
+        r.replayShare = 0.5;
+        r.steps = 4;
+        r.minutes = 0;
+        r.learningRate = 1e-3;
+        r.threads = 1;
+        r.batchSize = 2;
+        r.console = nullptr;
+        return r;
     }
 };
 
@@ -297,6 +323,14 @@ TEST(DataParallelRank, DISABLED_Trains) {
         LoopControl control = test::quietLoop(fs::path(folder) / "run");
         control.parallel = &parallel;
         const char* taskName = std::getenv("MOMASK_TEST_DP_TASK");
+        if (taskName && std::string(taskName) == "finetune") {
+            FineTuneRequest request = FineTuneRun::request(folder);
+            request.parallel = &parallel;
+            const FineTuneReport report = fineTune(request);
+            std::printf("fine-tuned to step %lld\n", static_cast<long long>(report.stage.result.step));
+            std::fflush(stdout);
+            std::_Exit(0);
+        }
         if (taskName && std::string(taskName) == "transformer") {
             TransformerRun run(folder, transformerOptions(launch->worldSize));
             TrainingLoop(transformerOptions(launch->worldSize), control).run(*run.trainer);
@@ -383,6 +417,28 @@ TEST(DataParallel, TwoRanksTrainTheTinyTransformerLikeOneProcess) {
     ASSERT_TRUE(rank0.defined() && rank1.defined());
     EXPECT_TRUE(torch::equal(rank0, rank1)) << "ranks differ by up to " << (rank0 - rank1).abs().max().item<double>();
     EXPECT_LT((rank0 - expectedWeights).abs().max().item<double>(), 1e-4);
+}
+
+// `momask finetune` over 2 ranks: rank 0 stages OUT and announces it, both train in it (the log has
+// the all-reduce), rank 0 alone measures, writes MODEL.md (naming the ranks) and renames the partial
+// folder; nothing else is left beside OUT. (The clip path corrupts each rank's rows from its own seed,
+// so the curve equals a one-process run's in distribution, not step by step as the crop path's does.)
+TEST(DataParallel, FineTunesOverTwoRanksIntoOneModelDirectory) {
+    const fs::path dir = test::scratchDir();
+    FineTuneRun::prepare(dir);
+    const std::vector<RankExit> exits =
+        runRanks(dir, 2, {{"MOMASK_TEST_DP_TASK=finetune"}, {"MOMASK_TEST_DP_TASK=finetune"}}, 240.0);
+    ASSERT_TRUE(exits[0].exited(0) && exits[1].exited(0)) << describe(exits);
+    EXPECT_NE(exits[1].output.find("fine-tuned to step 4"), std::string::npos) << describe(exits);
+
+    const fs::path out = dir / "tuned";
+    ASSERT_TRUE(fs::is_regular_file(out / "MODEL.md")) << describe(exits);
+    EXPECT_NE(fileText(out / "MODEL.md").find("2 x 2 clips (data-parallel over 2 ranks)"), std::string::npos) << fileText(out / "MODEL.md");
+    EXPECT_NE(fileText(out / "transformer.safetensors"), fileText(dir / "base" / "transformer.safetensors")) << "it trained";
+    EXPECT_EQ(readCheckpointState(out / "training" / "transformer" / "latest").step, 4);
+    EXPECT_NE(fileText(out / "training" / "transformer" / "log.jsonl").find("allreduce_ms"), std::string::npos);
+    for (const fs::directory_entry& entry : fs::directory_iterator(dir))
+        EXPECT_EQ(entry.path().filename().string().find(".tuned"), std::string::npos) << "left behind: " << entry.path();
 }
 
 // A run of 10 steps in one process resumed to 20 with two ranks ends where 20 uninterrupted steps do.

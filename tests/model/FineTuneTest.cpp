@@ -8,9 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "TestData.h"
-#include "TinyStageOverrides.h"
 #include "TrainerTestData.h"
-#include "engine/data/DatasetCache.h"
 #include "engine/model/ModelDirectory.h"
 #include "engine/train/Checkpoint.h"
 #include "engine/train/FineTuneJob.h"
@@ -26,30 +24,18 @@ class FineTune : public testing::Test {
 protected:
     void SetUp() override {
         const fs::path scratch = test::scratchDir();
-        const auto writeData = [&](const fs::path& dir, const data::Dataset& dataset) {
-            fs::create_directories(dir);
-            data::writeDatasetCache(dataset, 1, dir / "dataset.bin");
-        };
         baseData = scratch / "base-data";
-        writeData(baseData, test::trainerDataset());
+        test::writeDatasetFolder(baseData, test::trainerDataset());
         data::Dataset withTest = test::trainerDataset();
         withTest.clips.back().split = data::Split::Test;   // the parent's held-out test clip
         replayData = scratch / "replay-data";
-        writeData(replayData, withTest);
+        test::writeDatasetFolder(replayData, withTest);
         localData = scratch / "local-data";
-        writeData(localData, test::trainerDataset(80));
+        test::writeDatasetFolder(localData, test::trainerDataset(80));
         base = scratch / "base";
         out = scratch / "tuned";
 
-        StageRequest r;
-        r.data = baseData;
-        r.model = base;
-        r.threads = 2;
-        r.console = nullptr;
-        r.overrides = test::tinyTokenizerStage();
-        runStage(Stage::Tokenizer, r);
-        r.overrides = test::tinyTransformerStage();
-        runStage(Stage::Transformer, r);
+        test::trainTinyModel(baseData, base, 2);
     }
 
     FineTuneRequest request(double learningRate, int64_t steps) const {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <memory>
 #include <vector>
@@ -165,6 +166,42 @@ TEST(MaskedDecoder, CoarseToFineCompletesEachScaleBeforeTheNextOneStarts) {
     EXPECT_TRUE(blocks[0].masked_select(validBlocks[0]).lt(f.model->config().codebookSize).all().item<bool>());
     for (int s = 1; s < scales; ++s)
         EXPECT_TRUE(blocks[static_cast<size_t>(s)].masked_select(validBlocks[static_cast<size_t>(s)]).eq(f.model->config().maskId()).all().item<bool>());
+}
+
+TEST(MaskedDecoder, TimeOrderFixesTheEarliestSlotsFirst) {
+    Fixture f = makeFixture({8, 6, 3});
+    DecodeOptions o = options(5);
+    o.timeOrder = true;
+    MaskedDecoder decoder(f.model, o);
+    DecodeResult result;
+    const auto snapshots = decodeRecording(decoder, f.request, result);
+    const model::TokenLayout& layout = f.model->config().layout;
+    ASSERT_EQ(snapshots.size(), 5u);
+    for (size_t step = 0; step < snapshots.size(); ++step) {
+        for (size_t b = 0; b < 3; ++b) {
+            // Every fixed slot comes before every free one in time (a coarser one first at equal times).
+            double lastFixed = -1.0, firstFree = 1e9;
+            const generate::PromptProgress& prompt = snapshots[step]->prompts[b];
+            for (int s = 0; s < layout.scaleCount(); ++s) {
+                const std::vector<int32_t>& codes = prompt.scaleTokens[static_cast<size_t>(s)];
+                for (size_t j = 0; j < codes.size(); ++j) {
+                    const int slot = layout.firstSlot(s) + static_cast<int>(j);
+                    const double key = layout.slotTime(slot) + 1e-3 * s;
+                    if (codes[j] >= 0) {
+                        lastFixed = std::max(lastFixed, key);
+                    } else {
+                        firstFree = std::min(firstFree, key);
+                    }
+                }
+            }
+            EXPECT_LT(lastFixed, firstFree) << "step " << step << " prompt " << b;
+            if (step + 1 == snapshots.size()) {
+                EXPECT_EQ(firstFree, 1e9) << "the last step fixes every slot";
+            }
+        }
+    }
+    const torch::Tensor valid = model::validSlotMask(layout, f.request.latentLengths);
+    EXPECT_TRUE(result.tokens.masked_select(valid).lt(f.model->config().codebookSize).all().item<bool>());
 }
 
 TEST(MaskedDecoder, StopsAfterTheStepDuringWhichCancelWasRequested) {

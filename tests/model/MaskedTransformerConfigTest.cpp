@@ -28,6 +28,7 @@ TEST(MaskedTransformerConfig, RoundTripsThroughJson) {
     config.slotPositions = SlotPositions::TimeAligned;
     config.corruption.perturbProb = 0.05;
     config.corruption.scaleMaskProb = 0.5;
+    config.corruption.spanMaskProb = 0.25;
     const TransformerConfig back = transformerConfigFromJson(toJson(config));
     EXPECT_EQ(toJson(back), toJson(config));
     EXPECT_EQ(back.layout.scales, (std::vector<int>{4, 2, 1}));
@@ -35,6 +36,7 @@ TEST(MaskedTransformerConfig, RoundTripsThroughJson) {
     EXPECT_EQ(back.slotPositions, SlotPositions::TimeAligned);
     EXPECT_DOUBLE_EQ(back.corruption.perturbProb, 0.05);
     EXPECT_DOUBLE_EQ(back.corruption.scaleMaskProb, 0.5);
+    EXPECT_DOUBLE_EQ(back.corruption.spanMaskProb, 0.25);
     EXPECT_EQ(back.maskId(), 2048);
     EXPECT_EQ(back.padId(), 2049);
 }
@@ -45,8 +47,10 @@ TEST(MaskedTransformerConfig, AConfigWrittenBeforeSlotPositionsAndScaleMaskingRe
     nlohmann::json old = toJson(config);
     old.erase("slot_positions");
     old["corruption"].erase("scale_mask_prob");
+    old["corruption"].erase("span_mask_prob");
     EXPECT_EQ(transformerConfigFromJson(old).slotPositions, SlotPositions::SlotIndex);
     EXPECT_DOUBLE_EQ(transformerConfigFromJson(old).corruption.scaleMaskProb, 0.0);
+    EXPECT_DOUBLE_EQ(transformerConfigFromJson(old).corruption.spanMaskProb, 0.0);
 }
 
 TEST(MaskedTransformerConfig, NamesMissingUnknownAndInvalidFields) {

@@ -142,7 +142,7 @@ TEST(TokenCorruption, ByScaleHidesOneScalePartlyAndEveryFinerOneWholeBehindTheCo
     CorruptionConfig byScale;
     byScale.scaleMaskProb = 1.0;
     torch::Generator generator = at::detail::createCPUGenerator(11);
-    const CorruptedTokens c = corruptTokens(batch.tokens, batch.valid, kCodes, byScale, generator, slotScale);
+    const CorruptedTokens c = corruptTokens(batch.tokens, batch.valid, kCodes, byScale, generator, &kLayout);
     int chosenFine = 0;
     for (int64_t b = 0; b < 400; ++b) {
         const torch::Tensor m = c.maskSet[b], v = batch.valid[b];
@@ -162,9 +162,38 @@ TEST(TokenCorruption, ByScaleHidesOneScalePartlyAndEveryFinerOneWholeBehindTheCo
     // Probability 0 draws the reference corruption, with or without the slot scales.
     torch::Generator a = at::detail::createCPUGenerator(12), b = at::detail::createCPUGenerator(12);
     const CorruptedTokens plain = corruptTokens(batch.tokens, batch.valid, kCodes, CorruptionConfig{}, a);
-    const CorruptedTokens given = corruptTokens(batch.tokens, batch.valid, kCodes, CorruptionConfig{}, b, slotScale);
+    const CorruptedTokens given = corruptTokens(batch.tokens, batch.valid, kCodes, CorruptionConfig{}, b, &kLayout);
     EXPECT_TRUE(plain.inputs.equal(given.inputs));
     EXPECT_TRUE(plain.maskSet.equal(given.maskSet));
     torch::Generator g = at::detail::createCPUGenerator(13);
     EXPECT_THROW(corruptTokens(batch.tokens, batch.valid, kCodes, byScale, g), momask::Error);
+}
+
+TEST(TokenCorruption, BySpanHidesOneStretchOfTimeInEveryScale) {
+    const Batch batch = randomBatch(400, 5);
+    CorruptionConfig bySpan;
+    bySpan.spanMaskProb = 1.0;
+    torch::Generator generator = at::detail::createCPUGenerator(14);
+    const CorruptedTokens c = corruptTokens(batch.tokens, batch.valid, kCodes, bySpan, generator, &kLayout);
+    double widthShare = 0.0;
+    for (int64_t b = 0; b < 400; ++b) {
+        const torch::Tensor m = c.maskSet[b], v = batch.valid[b];
+        EXPECT_FALSE(m.logical_and(v.logical_not()).any().item<bool>());
+        // The fine scale (factor 1): one run of masked frames [start, stop).
+        const int64_t n = v.narrow(0, kLayout.firstSlot(1), kLayout.slots(1)).sum().item<int64_t>();
+        const torch::Tensor fine = m.narrow(0, kLayout.firstSlot(1), n);
+        const torch::Tensor at = fine.nonzero().view(-1);
+        ASSERT_GE(at.numel(), 1) << "sample " << b;
+        const int64_t start = at[0].item<int64_t>(), stop = at[-1].item<int64_t>() + 1;
+        EXPECT_EQ(stop - start, at.numel()) << "one run, sample " << b;
+        widthShare += static_cast<double>(stop - start) / static_cast<double>(n);
+        // A coarse slot k (frames 2k, 2k + 1) is masked exactly when it overlaps the run.
+        for (int64_t k = 0; k < n / 2; ++k) {
+            const bool overlaps = 2 * k < stop && 2 * k + 2 > start;
+            EXPECT_EQ(m[kLayout.firstSlot(0) + k].item<bool>(), overlaps) << "sample " << b << " coarse slot " << k;
+        }
+    }
+    EXPECT_NEAR(widthShare / 400.0, 2.0 / M_PI, 0.06);   // the cosine ratio, on average
+    torch::Generator g = at::detail::createCPUGenerator(15);
+    EXPECT_THROW(corruptTokens(batch.tokens, batch.valid, kCodes, bySpan, g), momask::Error);
 }

@@ -1,6 +1,10 @@
 #include "TrainerTestData.h"
 
 #include "engine/SyntheticMotion.h"
+#include "TinyStageOverrides.h"
+#include "engine/data/DatasetCache.h"
+#include "engine/train/MotionBatcher.h"
+#include "engine/train/TrainingStage.h"
 
 namespace momask::test {
 
@@ -49,6 +53,29 @@ TrainerData trainerData(int frames) {
     t.codec = std::make_unique<features::FeatureCodec>(t.dataset.clips.front().motion.skeleton());
     t.data = train::prepareTrainingData(t.dataset, *t.codec, nullptr, 1);
     return t;
+}
+
+void writeDatasetFolder(const std::filesystem::path& folder, const data::Dataset& dataset) {
+    std::filesystem::create_directories(folder);
+    data::writeDatasetCache(dataset, 1, folder / "dataset.bin");
+}
+
+void trainTinyModel(const std::filesystem::path& data, const std::filesystem::path& model, int threads) {
+    train::StageRequest r;
+    r.data = data;
+    r.model = model;
+    r.threads = threads;
+    r.console = nullptr;
+    r.overrides = tinyTokenizerStage();
+    train::runStage(train::Stage::Tokenizer, r);
+    r.overrides = tinyTransformerStage();
+    train::runStage(train::Stage::Transformer, r);
+}
+
+void initialiseCodebook(model::MotionTokenizer& tokenizer, const train::TrainingData& data) {
+    tokenizer->train();
+    const train::MotionBatch batch = train::MotionBatcher(data.train, train::BatcherOptions{64, 16, 64, true, 1}).batch(0, 4);
+    tokenizer->forward(batch.features, batch.lengths);
 }
 
 model::TokenizerConfig tinyTrainerTokenizer() {

@@ -8,6 +8,7 @@
 
 #include "engine/data/Dataset.h"
 #include "engine/features/FeatureCodec.h"
+#include "engine/model/MotionTokenizer.h"
 #include "engine/model/TextEncoder.h"
 #include "engine/model/TokenizerConfig.h"
 #include "engine/model/TransformerConfig.h"
@@ -30,6 +31,16 @@ TrainerData trainerData(int frames = 64);
 
 // Width 32, code dim 16, K 32, scales {4, 2, 1} (16-frame unit), 64 frames, no dropout, for D = 260.
 model::TokenizerConfig tinyTrainerTokenizer();
+
+// `dataset` as a dataset folder (its dataset.bin) at `folder`, created when needed.
+void writeDatasetFolder(const std::filesystem::path& folder, const data::Dataset& dataset);
+// A tiny trained model in `model` (TinyStageOverrides.h: the tokenizer stage, then the transformer
+// stage) from the dataset folder `data`, silently.
+void trainTinyModel(const std::filesystem::path& data, const std::filesystem::path& model, int threads);
+
+// Puts `tokenizer` in training mode and runs it once on the first four train clips: the first
+// training call initialises its codebook from the data, so the tokens of the clips vary.
+void initialiseCodebook(model::MotionTokenizer& tokenizer, const train::TrainingData& data);
 
 // The masked transformer of the trainer tests, in `tokenizer`'s layout: token embedding 32, d 64,
 // 2 layers, 4 heads, FF 128, no dropout.

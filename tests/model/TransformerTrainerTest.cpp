@@ -25,11 +25,7 @@ struct Fixture {
         options.minFrames = 64;
         options.validationBatches = 1;
         options.threads = 2;
-        // A codebook initialised from the data (the first training call does it), so tokens vary.
-        tokenizer->train();
-        const MotionBatcher batcher(t.data.train, BatcherOptions{64, 16, 64, true, 1});
-        const MotionBatch batch = batcher.batch(0, 4);
-        tokenizer->forward(batch.features, batch.lengths);
+        test::initialiseCodebook(tokenizer, t.data);
         const auto model = test::trainTestTokenizer(test::scratchDir(), 120);
         const model::SentencePiece pieces = model::SentencePiece::load(model);
         text = model::TextEncoder(tinyTrainerText(pieces.vocabSize()), pieces);
