@@ -61,6 +61,14 @@ struct KeptScalesSamples {
     }
 };
 
+// The tokenizer's tokens of normalised rows [frames, D]: [1, S] int64 on the CPU, in the model's layout.
+torch::Tensor ownTokens(model::MotionModel& m, const torch::Tensor& rows) {
+    const torch::Tensor lengths = torch::full({1}, rows.size(0), torch::TensorOptions(torch::kInt64).device(m.device()));
+    return model::flattenTokens(m.tokenizer()->encode(rows.unsqueeze(0).to(m.device()), lengths),
+                                m.transformer()->config().layout)
+        .cpu();
+}
+
 // Teacher-forced per-scale accuracy, summed over clips (counts per scale).
 struct ScaleAccuracy {
     std::vector<int64_t> correct, total;
@@ -77,8 +85,7 @@ struct ScaleAccuracy {
         model::MaskedTransformer& transformer = m.transformer();
         const model::TokenLayout& layout = transformer->config().layout;
         const torch::Tensor lengths = torch::full({1}, rows.size(0), torch::kInt64);
-        const torch::Tensor tokens =
-            model::flattenTokens(m.tokenizer()->encode(rows.unsqueeze(0).to(m.device()), lengths.to(m.device())), layout).cpu();
+        const torch::Tensor tokens = ownTokens(m, rows);
         const torch::Tensor valid = model::validSlotMask(layout, torch::div(lengths, m.tokenizer()->config().downFactor(), "floor"));
         const torch::Tensor scale = model::slotScaleIndex(layout).unsqueeze(0);
         const torch::Tensor given = tokens.masked_fill(valid.logical_not(), transformer->config().padId());
@@ -116,8 +123,7 @@ void showCoarseTokens(model::MotionModel& m, const torch::Tensor& rows, const st
     torch::InferenceMode inference;
     const model::TokenLayout& layout = m.transformer()->config().layout;
     const torch::Tensor lengths = torch::full({1}, rows.size(0), torch::kInt64);
-    const torch::Tensor own =
-        model::flattenTokens(m.tokenizer()->encode(rows.unsqueeze(0).to(m.device()), lengths.to(m.device())), layout).cpu();
+    const torch::Tensor own = ownTokens(m, rows);
     const model::TextFeatures text = m.textEncoder()->encode({caption});
     generate::DecodeRequest request{text.features, text.padding,
                                     torch::div(lengths, m.tokenizer()->config().downFactor(), "floor"), {}, {}};

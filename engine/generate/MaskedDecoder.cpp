@@ -147,12 +147,11 @@ DecodeResult MaskedDecoder::decode(const DecodeRequest& request, const ProgressC
                 tokens = torch::where(remask, prediction, tokens);
                 if (step + 1 < options_.steps) {
                     const double noise = options_.choiceTemperature * (1.0 - times[static_cast<size_t>(step + 1)]);
-                    torch::Tensor rank = torch::log(torch::clamp_min(confidence.to(torch::kFloat64), 1e-30));
-                    if (options_.timeOrder) {
-                        rank = timeRank.expand_as(rank);
-                    } else if (noise > 0.0) {
+                    torch::Tensor rank = options_.timeOrder
+                                             ? timeRank.expand(confidence.sizes())
+                                             : torch::log(torch::clamp_min(confidence.to(torch::kFloat64), 1e-30));
+                    if (!options_.timeOrder && noise > 0.0)
                         rank = rank + noise * gumbelNoise(rank.sizes(), generator).to(torch::kFloat64);
-                    }
                     const torch::Tensor score = torch::where(remask, rank, torch::full_like(rank, kFixedScore));
                     const torch::Tensor k =
                         model::maskCounts(torch::tensor(times[static_cast<size_t>(step + 1)], torch::kFloat64), freeCount);
