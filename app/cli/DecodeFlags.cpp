@@ -15,6 +15,9 @@ void addDecodeFlags(CLI::App& cmd, generate::DecodeOptions& decoding) {
                  "decode the scales one after another, coarse first, each with --steps steps");
     cmd.add_flag("--time-order", decoding.timeOrder,
                  "fix the slots earliest first (left to right) instead of the most confident first");
+    cmd.add_option("--scales", decoding.scales,
+                   "decode only the coarsest N token scales and make the motion from them (0 = every scale)")
+        ->check(CLI::NonNegativeNumber);
 }
 
 }  // namespace momask::cli

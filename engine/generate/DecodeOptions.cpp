@@ -17,6 +17,7 @@ void DecodeOptions::validate() const {
     if (!(choiceTemperature >= 0.0) || !std::isfinite(choiceTemperature)) {
         throw Error("decode option 'choice_temperature': must be >= 0, got " + std::to_string(choiceTemperature));
     }
+    if (scales < 0) throw Error("decode option 'scales': must be >= 0, got " + std::to_string(scales));
     if (!(topKRatio >= 0.0 && topKRatio < 1.0)) {
         throw Error("decode option 'top_k_ratio': must be in [0, 1), got " + std::to_string(topKRatio));
     }

@@ -15,6 +15,9 @@ struct DecodeOptions {
                                  // finer scales masked meanwhile (MaskedDecoder.h); false: all at once
     bool timeOrder = false;      // fix the earliest slots first (TokenLayout::slotTime, coarse first on ties)
                                  // instead of the most confident: semi-autoregressive in time
+    int scales = 0;              // > 0: decode only the coarsest `scales` token scales; the finer slots stay
+                                 // MASK throughout and add nothing to the motion (the tokenizer's decoding
+                                 // of a prefix of its scales). 0: every scale (the reference)
     uint64_t seed = 100039;      // released eval seed
 
     void validate() const;  // throws momask::Error naming the option

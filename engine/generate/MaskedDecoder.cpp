@@ -110,16 +110,17 @@ DecodeResult MaskedDecoder::decode(const DecodeRequest& request, const ProgressC
             }
             tokens = torch::where(keep, given, tokens);
         }
-        const torch::Tensor freeSlots = valid.logical_and(keep.logical_not());
+        const int scales = options_.scales > 0 ? std::min(options_.scales, layout.scaleCount()) : layout.scaleCount();
+        const torch::Tensor slotScale = model::slotScaleIndex(layout).unsqueeze(0);
+        const torch::Tensor freeSlots = valid.logical_and(keep.logical_not()).logical_and(slotScale < scales);
 
         model::TextContext text =
             model_->encodeGuidedText(request.textFeatures.to(device), request.textPadding.to(device));
         torch::Generator generator = at::detail::createCPUGenerator(options_.seed);
         const std::vector<double> times = model::decodingTimes(options_.steps);
         const int64_t topK = topKCodes(options_.topKRatio, codebook);
-        const torch::Tensor slotScale = model::slotScaleIndex(layout).unsqueeze(0);
         const torch::Tensor timeRank = earliestFirst(layout);
-        const int stages = options_.coarseToFine ? layout.scaleCount() : 1;
+        const int stages = options_.coarseToFine ? scales : 1;
         const int totalSteps = stages * options_.steps;
 
         torch::Tensor remask = torch::zeros_like(valid);

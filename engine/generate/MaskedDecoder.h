@@ -19,6 +19,9 @@
 // coarseToFine: the schedule above runs once per scale, coarse first, over that scale's free slots
 // (Nv of that scale), with the finer scales' slots MASK until their turn and the coarser ones fixed:
 // L steps per scale. Otherwise it runs once over the free slots of every scale (the reference code).
+// scales = k > 0: only the slots of the coarsest k scales are free; the finer ones stay MASK (their
+// kept slots, if any, keep their codes), as every slot of a scale is MASK in training when the mask
+// ratio is high, and the motion is decoded from the coarse scales alone.
 //
 // Reproducible: every random number comes from a CPU generator seeded with options.seed.
 // The text keys/values are computed once per decode() (MaskedTransformer's TextContext).
@@ -48,7 +51,8 @@ struct DecodeRequest {
 struct DecodeResult {
     DecodeStatus status = DecodeStatus::Completed;
     int stepsCompleted = 0;
-    // [B, S] int64 on the CPU: codes < K on every valid slot, PAD (K + 1) elsewhere. When cancelled:
+    // [B, S] int64 on the CPU: codes < K on every valid slot (with DecodeOptions::scales, MASK (K) on
+    // the slots of the scales left out), PAD (K + 1) elsewhere. When cancelled:
     // the state after the last completed step, MASK (K) on the slots that were not fixed yet.
     torch::Tensor tokens;
 };

@@ -77,6 +77,7 @@ void MaskedTransformerImpl::initWeights() {
             torch::nn::init::normal_(embedding->weight, 0.0, kInitStd);
         }
     }
+    torch::nn::init::normal_(token_emb->weight, 0.0, config_.tokenInitStd);
 }
 
 TextContext MaskedTransformerImpl::encodeText(const torch::Tensor& textFeatures, const torch::Tensor& textPadding) {

@@ -15,7 +15,7 @@
 // text: Linear(Dt -> d) -> + the sinusoidal PE of the token index -> dropout; N post-norm layers
 // (cross_attention: SA over slots with PAD keys ignored, CA on the text; in_context: one encoder
 // over [text; slots], slot outputs kept); head Linear(d -> d) -> GELU -> LN(eps 1e-12) -> Linear(d -> K).
-// Init: Linear/Embedding weights N(0, 0.02), biases 0, LN (1, 0), attention in_proj Xavier-uniform.
+// Init: Linear/Embedding weights N(0, 0.02) (token_emb: N(0, token_init_std)), biases 0, LN (1, 0), attention in_proj Xavier-uniform.
 //
 // Inference: encodeText()/encodeGuidedText() prepare the text once per generation (projection, PE
 // and, for cross_attention, every layer's text keys/values: the TextContext cache); logits() and

@@ -44,6 +44,9 @@ void TransformerConfig::validate(const std::string& where) const {
     requirePositive(codebookSize, where, "codebook_size");
     requirePositive(textDim, where, "text_dim");
     requirePositive(tokenEmbeddingDim, where, "token_embedding_dim");
+    if (!(tokenInitStd > 0.0)) {
+        throw Error(where + ": field 'token_init_std': must be > 0, got " + std::to_string(tokenInitStd));
+    }
     requirePositive(modelDim, where, "model_dim");
     requirePositive(layers, where, "layers");
     requirePositive(heads, where, "heads");
@@ -87,6 +90,7 @@ nlohmann::json toJson(const TransformerConfig& config) {
         {"max_latent", config.layout.maxLatent},
         {"text_dim", config.textDim},
         {"token_embedding_dim", config.tokenEmbeddingDim},
+        {"token_init_std", config.tokenInitStd},
         {"model_dim", config.modelDim},
         {"layers", config.layers},
         {"heads", config.heads},
@@ -113,6 +117,7 @@ TransformerConfig transformerConfigFromJson(const nlohmann::json& json, const st
     config.layout.maxLatent = reader.get<int>("max_latent");
     config.textDim = reader.get<int>("text_dim");
     config.tokenEmbeddingDim = reader.get<int>("token_embedding_dim");
+    config.tokenInitStd = reader.getOr<double>("token_init_std", 0.02);   // absent before 2026-12-22
     config.modelDim = reader.get<int>("model_dim");
     config.layers = reader.get<int>("layers");
     config.heads = reader.get<int>("heads");

@@ -32,6 +32,11 @@ struct TransformerConfig {
     TokenLayout layout{{2, 1}, 80};  // scales and finest latent slots (paper {2, 1}, 80: 120 slots)
     int textDim = 256;               // Dt, width of the text features (paper 768, T5-v1.1-base)
     int tokenEmbeddingDim = 256;     // E, token embedding width (paper 512)
+    double tokenInitStd = 0.02;      // init std of the token embedding (reference 0.02, as every weight;
+                                     // PyTorch's Embedding default is 1). At 0.02 a token enters the
+                                     // backbone at ~1 % of the sinusoidal PE's size (0.02 x 0.02 x sqrt(E)
+                                     // against 0.7), so the slots are told apart by position and text
+                                     // long before by their codes.
     int modelDim = 256;              // d, backbone width (paper 384)
     int layers = 4;                  // N backbone layers (paper 8)
     int heads = 4;                   // attention heads, d % heads == 0 (released cfg 8; paper text 6)
@@ -57,7 +62,7 @@ const char* slotPositionsName(SlotPositions positions);
 // layout, "fuse_mode" as "cross_attention" | "in_context", "slot_positions" as "slot_index" | "time_aligned").
 nlohmann::json toJson(const TransformerConfig& config);
 // Every field is required but "slot_positions" (slot_index when absent: model directories written before
-// it was added), and unknown fields are rejected: momask::Error "WHERE: field 'NAME': WHY".
+// it was added) and "token_init_std" (0.02 when absent), and unknown fields are rejected: momask::Error "WHERE: field 'NAME': WHY".
 // The result is validated.
 TransformerConfig transformerConfigFromJson(const nlohmann::json& json,
                                             const std::string& where = "transformer config");

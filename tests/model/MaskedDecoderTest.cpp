@@ -295,6 +295,28 @@ TEST(MaskedDecoder, KeepsInpaintingTokensFixedFromTheStart) {
     EXPECT_THROW(decoder.decode(f.request), Error);
 }
 
+TEST(MaskedDecoder, ScalesDecodesOnlyTheCoarsestAndLeavesTheFinerOnesMask) {
+    Fixture f = makeFixture({8, 5, 2});
+    const model::TransformerConfig& config = f.model->config();
+    const model::TokenLayout& layout = config.layout;
+    const torch::Tensor valid = model::validSlotMask(layout, f.request.latentLengths);
+    const auto validBlocks = model::splitByScale(layout, valid);
+    for (bool coarseToFine : {false, true}) {
+        DecodeOptions o = options(4);
+        o.scales = 1;
+        o.coarseToFine = coarseToFine;
+        const DecodeResult result = MaskedDecoder(f.model, o).decode(f.request);
+        EXPECT_EQ(result.stepsCompleted, 4) << "one stage only";
+        const auto blocks = model::splitByScale(layout, result.tokens);
+        EXPECT_TRUE(blocks[0].masked_select(validBlocks[0]).lt(config.codebookSize).all().item<bool>());
+        EXPECT_TRUE(blocks[1].masked_select(validBlocks[1]).eq(config.maskId()).all().item<bool>());
+        EXPECT_TRUE(result.tokens.masked_select(valid.logical_not()).eq(config.padId()).all().item<bool>());
+    }
+    DecodeOptions every = options(4);
+    every.scales = layout.scaleCount() + 3;  // more than the model has: every scale
+    EXPECT_TRUE(MaskedDecoder(f.model, every).decode(f.request).tokens.masked_select(valid).lt(config.codebookSize).all().item<bool>());
+}
+
 TEST(MaskedDecoder, RestoresTheTrainingFlagAndValidatesOptions) {
     Fixture f = makeFixture({4});
     f.model->train();
@@ -308,5 +330,8 @@ TEST(MaskedDecoder, RestoresTheTrainingFlagAndValidatesOptions) {
     EXPECT_THROW(MaskedDecoder(f.model, bad), Error);
     bad = options(3);
     bad.choiceTemperature = -1.0;
+    EXPECT_THROW(MaskedDecoder(f.model, bad), Error);
+    bad = options(3);
+    bad.scales = -1;
     EXPECT_THROW(MaskedDecoder(f.model, bad), Error);
 }

@@ -29,6 +29,7 @@ TEST(MaskedTransformerConfig, RoundTripsThroughJson) {
     config.corruption.perturbProb = 0.05;
     config.corruption.scaleMaskProb = 0.5;
     config.corruption.spanMaskProb = 0.25;
+    config.tokenInitStd = 1.0;
     const TransformerConfig back = transformerConfigFromJson(toJson(config));
     EXPECT_EQ(toJson(back), toJson(config));
     EXPECT_EQ(back.layout.scales, (std::vector<int>{4, 2, 1}));
@@ -37,6 +38,7 @@ TEST(MaskedTransformerConfig, RoundTripsThroughJson) {
     EXPECT_DOUBLE_EQ(back.corruption.perturbProb, 0.05);
     EXPECT_DOUBLE_EQ(back.corruption.scaleMaskProb, 0.5);
     EXPECT_DOUBLE_EQ(back.corruption.spanMaskProb, 0.25);
+    EXPECT_DOUBLE_EQ(back.tokenInitStd, 1.0);
     EXPECT_EQ(back.maskId(), 2048);
     EXPECT_EQ(back.padId(), 2049);
 }
@@ -46,11 +48,13 @@ TEST(MaskedTransformerConfig, AConfigWrittenBeforeSlotPositionsAndScaleMaskingRe
     config.slotPositions = SlotPositions::TimeAligned;
     nlohmann::json old = toJson(config);
     old.erase("slot_positions");
+    old.erase("token_init_std");
     old["corruption"].erase("scale_mask_prob");
     old["corruption"].erase("span_mask_prob");
     EXPECT_EQ(transformerConfigFromJson(old).slotPositions, SlotPositions::SlotIndex);
     EXPECT_DOUBLE_EQ(transformerConfigFromJson(old).corruption.scaleMaskProb, 0.0);
     EXPECT_DOUBLE_EQ(transformerConfigFromJson(old).corruption.spanMaskProb, 0.0);
+    EXPECT_DOUBLE_EQ(transformerConfigFromJson(old).tokenInitStd, 0.02);
 }
 
 TEST(MaskedTransformerConfig, NamesMissingUnknownAndInvalidFields) {
@@ -80,6 +84,9 @@ TEST(MaskedTransformerConfig, NamesMissingUnknownAndInvalidFields) {
     badProb["corruption"]["condition_drop_prob"] = 0.1;
     badProb["corruption"]["scale_mask_prob"] = -0.5;
     EXPECT_NE(errorOf(badProb).find("field 'scale_mask_prob'"), std::string::npos);
+    nlohmann::json badInit = json;
+    badInit["token_init_std"] = 0.0;
+    EXPECT_NE(errorOf(badInit).find("field 'token_init_std': must be > 0"), std::string::npos);
     nlohmann::json badScales = json;
     badScales["scales"] = {3, 1};  // 3 does not divide 80
     EXPECT_NE(errorOf(badScales).find("field 'scales'"), std::string::npos);

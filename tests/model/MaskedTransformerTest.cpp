@@ -20,6 +20,16 @@ torch::Tensor randomTokens(const TransformerConfig& config, const torch::Tensor&
     return tokens.masked_fill(validSlotMask(config.layout, lengths).logical_not(), config.padId());
 }
 
+// A freshly initialised tiny model of width 128 (wide enough to measure the init's stds).
+MaskedTransformer initialModel(double tokenInitStd) {
+    torch::manual_seed(19);
+    TransformerConfig config = tinyTransformerConfig();
+    config.modelDim = 128;
+    config.feedForwardDim = 256;
+    config.tokenInitStd = tokenInitStd;
+    return MaskedTransformer(config);
+}
+
 struct Variant {
     FuseMode fuse;
     SlotPositions positions;
@@ -182,11 +192,7 @@ TEST(MaskedTransformer, RejectsInputsThatDoNotMatchTheConfig) {
 }
 
 TEST(MaskedTransformer, InitialisesLikeTheReference) {
-    torch::manual_seed(19);
-    TransformerConfig config = tinyTransformerConfig();
-    config.modelDim = 128;
-    config.feedForwardDim = 256;
-    MaskedTransformer model(config);
+    const MaskedTransformer model = initialModel(0.02);
     const auto params = model->named_parameters();
     EXPECT_NEAR(params["head_out.weight"].std().item<double>(), 0.02, 0.002);
     EXPECT_NEAR(params["token_emb.weight"].std().item<double>(), 0.02, 0.002);
@@ -197,6 +203,13 @@ TEST(MaskedTransformer, InitialisesLikeTheReference) {
     EXPECT_NEAR(params["layers.0.multihead_attn.in_proj_weight"].std().item<double>(), std::sqrt(2.0 / (4.0 * 128)),
                 0.003);
     EXPECT_EQ(model->named_buffers()["position_encoding"].sizes(), (std::vector<int64_t>{32, 128}));
+}
+
+TEST(MaskedTransformer, TokenInitStdSetsOnlyTheTokenEmbedding) {
+    const auto params = initialModel(1.0)->named_parameters();
+    EXPECT_NEAR(params["token_emb.weight"].std().item<double>(), 1.0, 0.05);
+    EXPECT_NEAR(params["token_proj.weight"].std().item<double>(), 0.02, 0.002);
+    EXPECT_NEAR(params["head_out.weight"].std().item<double>(), 0.02, 0.002);
 }
 
 TEST(MaskedTransformer, TheRowsOfTwoRanksAverageToTheWholeBatchsLossAndGradients) {
