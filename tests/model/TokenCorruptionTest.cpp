@@ -28,6 +28,15 @@ Batch randomBatch(int64_t batch, uint64_t seed) {
     return {codes.masked_fill(valid.logical_not(), kCodes + 1), valid};
 }
 
+// The corruption of `batch` under `config`, given the slots' layout, drawn from `seed`; its mask set
+// must stay within the valid slots.
+CorruptedTokens corruptWithLayout(const Batch& batch, const CorruptionConfig& config, uint64_t seed) {
+    torch::Generator generator = at::detail::createCPUGenerator(seed);
+    CorruptedTokens c = corruptTokens(batch.tokens, batch.valid, kCodes, config, generator, &kLayout);
+    EXPECT_FALSE(c.maskSet.logical_and(batch.valid.logical_not()).any().item<bool>());
+    return c;
+}
+
 double fraction(const torch::Tensor& part, const torch::Tensor& whole) {
     return part.sum().item<double>() / whole.sum().item<double>();
 }
@@ -141,15 +150,13 @@ TEST(TokenCorruption, ByScaleHidesOneScalePartlyAndEveryFinerOneWholeBehindTheCo
     const torch::Tensor slotScale = slotScaleIndex(kLayout);
     CorruptionConfig byScale;
     byScale.scaleMaskProb = 1.0;
-    torch::Generator generator = at::detail::createCPUGenerator(11);
-    const CorruptedTokens c = corruptTokens(batch.tokens, batch.valid, kCodes, byScale, generator, &kLayout);
+    const CorruptedTokens c = corruptWithLayout(batch, byScale, 11);
     int chosenFine = 0;
     for (int64_t b = 0; b < 400; ++b) {
         const torch::Tensor m = c.maskSet[b], v = batch.valid[b];
         const torch::Tensor coarse = v.logical_and(slotScale == 0), fine = v.logical_and(slotScale == 1);
         const int64_t coarseMasked = m.logical_and(coarse).sum().item<int64_t>();
         const int64_t fineMasked = m.logical_and(fine).sum().item<int64_t>();
-        EXPECT_FALSE(m.logical_and(v.logical_not()).any().item<bool>());
         if (coarseMasked == 0) {
             ++chosenFine;   // scale 1 chosen: the coarse scale given, the fine one partly masked
             EXPECT_GE(fineMasked, 1);
@@ -173,12 +180,10 @@ TEST(TokenCorruption, BySpanHidesOneStretchOfTimeInEveryScale) {
     const Batch batch = randomBatch(400, 5);
     CorruptionConfig bySpan;
     bySpan.spanMaskProb = 1.0;
-    torch::Generator generator = at::detail::createCPUGenerator(14);
-    const CorruptedTokens c = corruptTokens(batch.tokens, batch.valid, kCodes, bySpan, generator, &kLayout);
+    const CorruptedTokens c = corruptWithLayout(batch, bySpan, 14);
     double widthShare = 0.0;
     for (int64_t b = 0; b < 400; ++b) {
         const torch::Tensor m = c.maskSet[b], v = batch.valid[b];
-        EXPECT_FALSE(m.logical_and(v.logical_not()).any().item<bool>());
         // The fine scale (factor 1): one run of masked frames [start, stop).
         const int64_t n = v.narrow(0, kLayout.firstSlot(1), kLayout.slots(1)).sum().item<int64_t>();
         const torch::Tensor fine = m.narrow(0, kLayout.firstSlot(1), n);
