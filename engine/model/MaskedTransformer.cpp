@@ -74,10 +74,10 @@ void MaskedTransformerImpl::initWeights() {
             torch::nn::init::normal_(linear->weight, 0.0, kInitStd);
             if (linear->bias.defined()) torch::nn::init::zeros_(linear->bias);
         } else if (auto* embedding = module->as<torch::nn::Embedding>()) {
-            torch::nn::init::normal_(embedding->weight, 0.0, kInitStd);
+            const bool tokens = embedding == token_emb.get();
+            torch::nn::init::normal_(embedding->weight, 0.0, tokens ? config_.tokenInitStd : kInitStd);
         }
     }
-    torch::nn::init::normal_(token_emb->weight, 0.0, config_.tokenInitStd);
 }
 
 TextContext MaskedTransformerImpl::encodeText(const torch::Tensor& textFeatures, const torch::Tensor& textPadding) {
